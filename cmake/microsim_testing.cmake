@@ -1,0 +1,37 @@
+# microsim_add_test(tst_name SOURCES ... [LIBS ...] LABEL module [GUI] [TIMEOUT s])
+#
+# One call per tst_<thing>.cpp. GUI tests (anything that opens a window or a Qt3D
+# scene) run under xvfb-run: Qt3D crashes on the offscreen platform but works on
+# Xvfb with Mesa. Non-GUI tests get the offscreen platform so they never need a
+# display.
+
+find_program(XVFB_RUN xvfb-run)
+
+function(microsim_add_test name)
+    cmake_parse_arguments(T "GUI" "LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+    if(NOT T_LABEL)
+        message(FATAL_ERROR "microsim_add_test(${name}): LABEL is required")
+    endif()
+    add_executable(${name} ${T_SOURCES})
+    set_target_properties(${name} PROPERTIES AUTOMOC ON AUTORCC ON)
+    microsim_target_defaults(${name})
+    target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS})
+    target_compile_definitions(${name} PRIVATE
+        MICROSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        MICROSIM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+    if(NOT T_TIMEOUT)
+        set(T_TIMEOUT 300)
+    endif()
+    if(T_GUI)
+        if(NOT XVFB_RUN)
+            message(FATAL_ERROR "xvfb-run is needed for GUI test ${name} (Debian package xvfb)")
+        endif()
+        add_test(NAME ${name}
+                 COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24 +extension GLX"
+                         $<TARGET_FILE:${name}>)
+    else()
+        add_test(NAME ${name} COMMAND ${name})
+        set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+    endif()
+    set_tests_properties(${name} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT})
+endfunction()

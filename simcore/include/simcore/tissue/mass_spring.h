@@ -1,0 +1,65 @@
+#pragma once
+// Mass-spring mesh: an immutable template (rest shape, links, stiffness laws,
+// surface) shared by every instance, and per-instance state (x, v).
+// Structure of arrays: each per-node or per-link property is one contiguous array.
+#include <simcore/math/vec.h>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace simcore {
+
+// Force-stretch law of one link set. The link force magnitude is
+// k(ε)·(l − l0) with ε = (l − l0)/l0 the engineering strain and
+//   constant:      k(ε) = k0
+//   exponential:   k(ε) = k0 · exp(b·max(ε, 0))   (strain stiffening of arterial wall)
+struct StiffnessLaw {
+    enum class Kind : std::uint8_t { Constant, Exponential };
+    Kind kind = Kind::Constant;
+    double k0 = 0.0;                // stiffness at zero strain, g/s^2 (= uN/mm; 1 N/mm = 1e6)
+    double stiffening = 0.0;        // b, dimensionless (exponential only)
+    double damageStrain = 0.3;      // over-strain event above this strain
+    double failureStrain = 0.6;     // the link tears above this strain
+    std::string name;               // "circumferential", "axial", "shear", "radial", ...
+};
+
+// Surface a triangle belongs to, for drawing and collision.
+enum class SurfaceTag : std::uint8_t { Outer, Lumen, CutEnd, ClampedEnd };
+
+struct MassSpringTemplate {
+    // Per node
+    std::vector<Vec3> restPositions;    // mm
+    std::vector<double> masses;         // g
+    std::vector<double> damping;        // g/s
+    std::vector<std::uint8_t> fixed;    // 1: position comes from memory (clamp), not the solver
+
+    // Per link
+    std::vector<std::array<std::int32_t, 2>> links;  // node indices i, j
+    std::vector<double> restLengths;                 // mm
+    std::vector<std::uint16_t> linkLaw;              // index into laws
+    std::vector<double> linkScale;                   // multiplies the law's k0 (non-homogeneous tissue)
+    std::vector<StiffnessLaw> laws;
+
+    // Surface (counter-clockwise seen from outside the material)
+    std::vector<std::array<std::int32_t, 3>> triangles;
+    std::vector<SurfaceTag> triangleTags;
+
+    std::size_t nodeCount() const { return restPositions.size(); }
+    std::size_t linkCount() const { return links.size(); }
+};
+
+struct MassSpringState {
+    std::vector<Vec3> positions;   // mm
+    std::vector<Vec3> velocities;  // mm/s
+};
+
+// Instance state at rest, zero velocity.
+MassSpringState restState(const MassSpringTemplate& mesh);
+
+// Refuses degenerate meshes with a DefinitionError naming the first bad element:
+// links to missing nodes, zero-length links, zero or negative masses, bad law indices.
+void validate(const MassSpringTemplate& mesh);
+
+}  // namespace simcore

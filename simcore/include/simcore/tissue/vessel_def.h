@@ -1,0 +1,29 @@
+#pragma once
+// Definition of a double-hulled vessel segment, every field with its unit.
+#include <simcore/math/vec.h>
+
+namespace simcore {
+
+struct VesselDef {
+    double outerRadius_mm = 0.5;       // 1 mm artery: outer diameter 1 mm
+    double wallThickness_mm = 0.125;   // arterial wall of a 1 mm artery: 0.1-0.15 mm
+    double length_mm = 6.0;            // from the clamp to the cut end
+    int rings = 30;                    // rings per hull along the axis (>= 2)
+    int nodesPerRing = 24;             // nodes per ring (>= 3)
+    double density_g_per_mm3 = 1.06e-3;  // soft tissue ~1060 kg/m^3
+    // Young's modulus of arterial wall at small strain: ~1 MPa
+    // (Holzapfel, Gasser & Ogden 2000, J. Elasticity 61:1-48; adventitia/media
+    // small-strain moduli 0.5-2 MPa). 1 MPa = 1 N/mm^2.
+    double youngsModulus_MPa = 1.0;
+    double stiffening = 5.0;           // exponential strain stiffening b (dimensionless)
+    double damping_per_s = 50.0;       // node damping as a multiple of node mass, 1/s
+    bool clampStart = true;            // ring at the axial start is clamped
+    bool clampEnd = false;             // ring at the axial end (the cut) is clamped
+    Vec3 origin{-6.0, 0.0, 0.0};       // centre of the first ring, mm (scene frame)
+    Vec3 axis{1.0, 0.0, 0.0};          // unit direction from the first to the last ring
+};
+
+// A sensible default: a 1 mm artery end reaching the anastomosis gap at x = 0.
+VesselDef defaultVesselDef();
+
+}  // namespace simcore

@@ -1,0 +1,7 @@
+add_subdirectory(simcore)
+add_subdirectory(curriculum)
+add_subdirectory(db)
+if(MICROSIM_BUILD_GUI)
+    add_subdirectory(ui)
+    add_subdirectory(integration)
+endif()
