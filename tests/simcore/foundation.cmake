@@ -19,3 +19,4 @@ microsim_target_defaults(simcore_headers_selfcontained)
 add_test(NAME simcore_no_qt
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}/simcore -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_qt.cmake)
 set_tests_properties(simcore_no_qt PROPERTIES LABELS simcore)
+microsim_add_test(tst_closest_points SOURCES tst_closest_points.cpp LIBS simcore LABEL simcore)
