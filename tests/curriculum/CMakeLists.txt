@@ -1,1 +1,2 @@
-
+microsim_add_test(tst_scene_loader SOURCES tst_scene_loader.cpp LIBS curriculum LABEL curriculum)
+microsim_add_test(tst_lesson SOURCES tst_lesson.cpp LIBS curriculum LABEL curriculum)

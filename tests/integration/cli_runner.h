@@ -1,0 +1,38 @@
+#pragma once
+// Runs a built MicroSim executable and captures its output, for tests that use
+// the programs exactly as scripts do.
+#include <QProcess>
+#include <QString>
+#include <QStringList>
+
+struct CliResult {
+    int exitCode = -1;
+    QByteArray out;
+    QByteArray err;
+};
+
+inline CliResult runProgram(const QString& program, const QStringList& args, const QByteArray& input = {},
+                            const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment(), int timeoutMs = 120000)
+{
+    QProcess p;
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(MICROSIM_BIN_DIR "/") + program, args);
+    CliResult r;
+    if (!p.waitForStarted()) return r;
+    if (!input.isEmpty()) p.write(input);
+    p.closeWriteChannel();
+    if (!p.waitForFinished(timeoutMs)) {
+        p.kill();
+        p.waitForFinished();
+        return r;
+    }
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = p.readAllStandardOutput();
+    r.err = p.readAllStandardError();
+    return r;
+}
+
+inline CliResult runCli(const QStringList& args, const QByteArray& input = {})
+{
+    return runProgram(QStringLiteral("microsim-cli"), args, input);
+}

@@ -1,0 +1,52 @@
+// After sign-in: the lesson list holds the built-in lessons and choosing one
+// draws its scene in the viewport.
+#include <curriculum/lesson.h>
+#include <ui/main_window.h>
+#include <ui/viewport/viewport_widget.h>
+
+#include <QLabel>
+#include <QListWidget>
+#include <QSignalSpy>
+#include <QtTest>
+
+class TstMainWindow : public QObject {
+    Q_OBJECT
+private slots:
+    void listsLessonsAndDrawsTheFirst();
+    void badLessonIsReportedNotFatal();
+};
+
+void TstMainWindow::listsLessonsAndDrawsTheFirst()
+{
+    ui::MainWindow w(db::User{1, QStringLiteral("resident1"), QStringLiteral("Ana"), db::Role::Trainee, true});
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto* list = w.findChild<QListWidget*>(QStringLiteral("lessonList"));
+    QVERIFY(list);
+    QCOMPARE(list->count(), curriculum::builtInLessonIds().size());
+    QCOMPARE(list->currentItem()->data(Qt::UserRole).toString(), curriculum::builtInLessonIds().first());
+    QCOMPARE(w.findChild<QLabel*>(QStringLiteral("lessonTitle"))->text(),
+             curriculum::loadLesson(curriculum::builtInLessonIds().first()).title);
+
+    // The centre of the image shows tissue, not the background mat.
+    QImage img;
+    for (int i = 0; i < 5; ++i) {
+        QSignalSpy spy(w.viewport(), &ui::ViewportWidget::captured);
+        w.viewport()->requestCapture();
+        QVERIFY(spy.wait(10000));
+        img = spy.takeFirst().at(0).value<QImage>();
+    }
+    const QColor centre = img.pixelColor(img.width() / 2, img.height() / 2);
+    QVERIFY2(centre.rgb() != ui::ViewportWidget::backgroundColour().rgb(), qPrintable(centre.name()));
+    QVERIFY2(centre.red() > centre.blue() + 40, qPrintable(centre.name()));
+}
+
+void TstMainWindow::badLessonIsReportedNotFatal()
+{
+    ui::MainWindow w(db::User{1, QStringLiteral("resident1"), QStringLiteral("Ana"), db::Role::Trainee, true});
+    QVERIFY(!w.openLesson(QStringLiteral("/nonexistent/lesson.json")));
+    QVERIFY(w.findChild<QLabel*>(QStringLiteral("lessonTitle"))->text().contains(QStringLiteral("/nonexistent/lesson.json")));
+}
+
+QTEST_MAIN(TstMainWindow)
+#include "tst_main_window.moc"

@@ -1,0 +1,71 @@
+#include "login_dialog.h"
+
+#include <db/account_repository.h>
+#include <db/database.h>
+
+#include <QDialogButtonBox>
+#include <QFormLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+namespace ui {
+
+LoginDialog::LoginDialog(db::AccountRepository& accounts, QWidget* parent) : QDialog(parent), accounts_(accounts)
+{
+    setObjectName(QStringLiteral("loginDialog"));
+    setWindowTitle(tr("MicroSim — Sign in"));
+    name_ = new QLineEdit(this);
+    name_->setObjectName(QStringLiteral("loginName"));
+    password_ = new QLineEdit(this);
+    password_->setObjectName(QStringLiteral("loginPassword"));
+    password_->setEchoMode(QLineEdit::Password);
+    message_ = new QLabel(this);
+    message_->setObjectName(QStringLiteral("loginMessage"));
+    message_->setWordWrap(true);
+
+    auto* form = new QFormLayout;
+    form->addRow(tr("User name"), name_);
+    form->addRow(tr("Password"), password_);
+
+    auto* buttons = new QDialogButtonBox(this);
+    login_ = buttons->addButton(tr("Sign in"), QDialogButtonBox::AcceptRole);
+    login_->setObjectName(QStringLiteral("loginButton"));
+    login_->setDefault(true);
+    auto* cancel = buttons->addButton(QDialogButtonBox::Cancel);
+    cancel->setText(tr("Quit"));
+    connect(login_, &QPushButton::clicked, this, &LoginDialog::tryLogin);
+    connect(cancel, &QPushButton::clicked, this, &QDialog::reject);
+
+    auto* layout = new QVBoxLayout(this);
+    auto* title = new QLabel(tr("Sign in to practise or review microvascular anastomosis."), this);
+    title->setWordWrap(true);
+    layout->addWidget(title);
+    layout->addLayout(form);
+    layout->addWidget(message_);
+    layout->addWidget(buttons);
+}
+
+void LoginDialog::tryLogin()
+{
+    if (name_->text().trimmed().isEmpty()) {
+        message_->setText(tr("Enter your user name."));
+        return;
+    }
+    try {
+        user_ = accounts_.authenticate(name_->text(), password_->text());
+    } catch (const db::DbError& e) {
+        message_->setText(tr("The database could not be read: %1").arg(e.message()));
+        return;
+    }
+    password_->clear();
+    if (!user_) {
+        message_->setText(tr("Unknown user name or wrong password."));
+        password_->setFocus();
+        return;
+    }
+    accept();
+}
+
+}  // namespace ui
