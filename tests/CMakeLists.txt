@@ -1,7 +1,7 @@
 add_subdirectory(simcore)
 add_subdirectory(curriculum)
 add_subdirectory(db)
+add_subdirectory(integration)
 if(MICROSIM_BUILD_GUI)
     add_subdirectory(ui)
-    add_subdirectory(integration)
 endif()
