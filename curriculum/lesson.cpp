@@ -4,7 +4,6 @@
 #include "shipped_data.h"
 
 #include <QCryptographicHash>
-#include <QFile>
 
 namespace curriculum {
 
@@ -30,11 +29,8 @@ Lesson parseLesson(const QString& file, const QByteArray& bytes)
 
 Lesson loadLesson(const QString& idOrPath)
 {
-    const QString path = resolveShipped(QStringLiteral("lessons"), idOrPath);
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        throw LoadError(idOrPath, {}, QStringLiteral("no built-in lesson of that id and no readable file (%1)").arg(f.errorString()));
-    return parseLesson(path, f.readAll());
+    const ShippedFile f = readShipped(QStringLiteral("lessons"), idOrPath, QStringLiteral("lesson"));
+    return parseLesson(f.path, f.bytes);
 }
 
 QStringList builtInLessonIds() { return shippedNames(QStringLiteral("lessons")); }

@@ -6,7 +6,6 @@
 #include <simcore/definition_error.h>
 
 #include <QCryptographicHash>
-#include <QFile>
 
 namespace curriculum {
 
@@ -73,11 +72,8 @@ LoadedScene parseScene(const QString& file, const QByteArray& bytes)
 
 LoadedScene loadScene(const QString& nameOrPath)
 {
-    const QString path = resolveShipped(QStringLiteral("scenes"), nameOrPath);
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        throw LoadError(nameOrPath, {}, QStringLiteral("no built-in scene of that name and no readable file (%1)").arg(f.errorString()));
-    return parseScene(path, f.readAll());
+    const ShippedFile f = readShipped(QStringLiteral("scenes"), nameOrPath, QStringLiteral("scene"));
+    return parseScene(f.path, f.bytes);
 }
 
 QStringList builtInSceneNames() { return shippedNames(QStringLiteral("scenes")); }

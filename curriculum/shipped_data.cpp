@@ -1,6 +1,9 @@
 #include "shipped_data.h"
 
+#include "load_error.h"
+
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 
 namespace curriculum {
@@ -19,6 +22,15 @@ QStringList shippedNames(const QString& kind)
     for (const QFileInfo& fi : dir.entryInfoList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
         names << fi.completeBaseName();
     return names;
+}
+
+ShippedFile readShipped(const QString& kind, const QString& nameOrPath, const QString& noun)
+{
+    const QString path = resolveShipped(kind, nameOrPath);
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        throw LoadError(nameOrPath, {}, QStringLiteral("no built-in %1 of that name and no readable file (%2)").arg(noun, f.errorString()));
+    return {path, f.readAll()};
 }
 
 }  // namespace curriculum

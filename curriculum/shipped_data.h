@@ -11,4 +11,12 @@ namespace curriculum {
 QString resolveShipped(const QString& kind, const QString& nameOrPath);
 QStringList shippedNames(const QString& kind);
 
+struct ShippedFile {
+    QString path;      // resource or file path actually read
+    QByteArray bytes;
+};
+// Reads a built-in file by name or any file by path; throws LoadError saying that
+// there is no built-in `noun` of that name and no readable file.
+ShippedFile readShipped(const QString& kind, const QString& nameOrPath, const QString& noun);
+
 }  // namespace curriculum
