@@ -1,5 +1,6 @@
 #pragma once
 #include <QString>
+#include <QStringList>
 
 namespace db {
 
@@ -13,6 +14,13 @@ struct User {
     QString displayName;
     Role role = Role::Trainee;
     bool active = true;
+    QStringList cohorts;  // a trainee's cohort (at most one), a supervisor's cohorts
+    QString createdAt;    // ISO 8601 UTC
+
+    // The acting user of the command line: the local administrator of a file
+    // it can open, as the sqlite3 shell would be (id 0, role admin, no row).
+    static User localAdministrator();
+    bool isLocalAdministrator() const { return id == 0 && role == Role::Admin; }
 };
 
 }  // namespace db
