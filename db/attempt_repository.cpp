@@ -95,7 +95,7 @@ qint64 AttemptRepository::start(const User& actor, const AttemptStart& s)
                                   "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, 'running', 1, '') RETURNING id"),
                    {s.userId, lessonVersion, s.sceneName.isEmpty() ? QVariant(QMetaType::fromType<QString>()) : QVariant(s.sceneName),
                     s.sceneHash.isEmpty() ? QVariant(QMetaType::fromType<QString>()) : QVariant(s.sceneHash), threshold,
-                    s.programVersion, s.simcoreVersion, now, now})
+                    text(s.programVersion), text(s.simcoreVersion), now, now})
             .toLongLong();
     tx.commit();
     return id;
@@ -130,18 +130,18 @@ void AttemptRepository::insertBatch(qint64 attemptId, const AttemptBatch& b)
                          .toLongLong();
         for (const EventRecord& e : b.events)
             db_.query(QStringLiteral("INSERT INTO events (attempt_id, seq, t_s, type, payload) VALUES (?, ?, ?, ?, ?)"),
-                      {attemptId, ++seq, e.t_s, e.type, e.payload.isEmpty() ? QStringLiteral("{}") : e.payload});
+                      {attemptId, ++seq, e.t_s, text(e.type), e.payload.isEmpty() ? QStringLiteral("{}") : e.payload});
     }
     for (const MetricRecord& m : b.metrics)
         db_.query(QStringLiteral("INSERT INTO metric_values (attempt_id, name, value, unit) VALUES (?, ?, ?, ?)"),
-                  {attemptId, m.name, m.value, m.unit});
+                  {attemptId, text(m.name), m.value, text(m.unit)});
     if (!b.chunks.empty()) {
         qint64 seq =
             db_.scalar(QStringLiteral("SELECT COALESCE(MAX(seq), -1) FROM recording_chunks WHERE attempt_id = ?"), {attemptId})
                 .toLongLong();
         for (const RecordingChunk& c : b.chunks)
             db_.query(QStringLiteral("INSERT INTO recording_chunks (attempt_id, seq, t0_s, t1_s, format, data) VALUES (?, ?, ?, ?, ?, ?)"),
-                      {attemptId, ++seq, c.t0_s, c.t1_s, c.format, c.data});
+                      {attemptId, ++seq, c.t0_s, c.t1_s, text(c.format), c.data.isNull() ? QByteArray("") : c.data});
     }
 }
 
@@ -173,7 +173,7 @@ void AttemptRepository::finish(const User& actor, qint64 attemptId, const Attemp
                              "invalid_reasons = ? WHERE id = ?"),
               {stateName(r.state), now, now, r.score ? QVariant(*r.score) : QVariant(QMetaType::fromType<double>()),
                passed ? QVariant(*passed ? 1 : 0) : QVariant(QMetaType::fromType<int>()), r.valid ? 1 : 0,
-               r.invalidReasons.join(QLatin1Char('\n')), attemptId});
+               text(r.invalidReasons.join(QLatin1Char('\n'))), attemptId});
     tx.commit();
 }
 

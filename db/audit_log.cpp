@@ -59,6 +59,7 @@ AuditChainReport verifyAuditChain(Database& db)
             r.breaks.push_back(QStringLiteral("audit entry %1 was changed after it was written (hash mismatch)").arg(e.id));
         expectedPrev = e.hash;
     }
+    r.head = expectedPrev;
     return r;
 }
 

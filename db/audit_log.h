@@ -31,6 +31,7 @@ void appendAudit(Database& db, const Actor& actor, const QString& action, const 
 
 struct AuditChainReport {
     int entries = 0;
+    QString head;  // hash of the newest entry: write it down elsewhere to detect a cut-off tail
     std::vector<QString> breaks;  // one line per broken link, naming the entry id
     bool ok() const { return breaks.empty(); }
 };

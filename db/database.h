@@ -88,6 +88,9 @@ QString utcText(const QDateTime& t);
 QString utcNow();
 QDateTime parseUtc(const QString& text);
 
+// A QString bound as text even when null (Qt binds a null QString as SQL NULL).
+inline QString text(const QString& s) { return s.isNull() ? QStringLiteral("") : s; }
+
 // Creates an empty file readable and writable by its owner only (0600).
 void createOwnerOnlyFile(const QString& path);
 

@@ -23,7 +23,7 @@ void SettingsRepository::setValue(const User& actor, const QString& key, const Q
     WriteTransaction tx(db_);
     // Portable upsert: delete then insert inside one transaction.
     db_.query(QStringLiteral("DELETE FROM settings WHERE setting_key = ?"), {key});
-    db_.query(QStringLiteral("INSERT INTO settings (setting_key, setting_value) VALUES (?, ?)"), {key, value});
+    db_.query(QStringLiteral("INSERT INTO settings (setting_key, setting_value) VALUES (?, ?)"), {key, text(value)});
     appendAudit(db_, a, QStringLiteral("setting.change"), QStringLiteral("setting:%1").arg(key), QJsonObject{{"value", value}});
     tx.commit();
 }
