@@ -74,9 +74,9 @@ void AttemptRecorder::flush()
     const quint64 commitsBefore = quint64(commits_.load());
     flushRequested_ = true;
     wake_.notify_all();
-    // Wait for a commit attempt after this call that covers everything handed in.
-    done_.wait(lock, [&] { return (committedUpTo_ >= target && quint64(commits_.load()) > commitsBefore) || !lastError_.isEmpty() || finished_; });
-    if (!lastError_.isEmpty()) throw DbError(lastError_);
+    // Wait for a commit attempt made after this call; it covers everything handed in.
+    done_.wait(lock, [&] { return finished_ || quint64(commits_.load()) > commitsBefore; });
+    if (committedUpTo_ < target && !lastError_.isEmpty()) throw DbError(lastError_);
 }
 
 void AttemptRecorder::finish(const AttemptResult& result)
