@@ -39,16 +39,16 @@ AttemptRecorder::~AttemptRecorder()
 
 void AttemptRecorder::addEvent(double t_s, const QString& type, const QString& payloadJson)
 {
-    {
-        std::lock_guard lock(mutex_);
-        pending_.events.push_back(EventRecord{0, t_s, type, payloadJson});
-        ++handedIn_;
-    }
+    std::lock_guard lock(mutex_);
+    if (finished_) throw DbError(QStringLiteral("attempt %1 is finished; nothing more is recorded").arg(attemptId_));
+    pending_.events.push_back(EventRecord{0, t_s, type, payloadJson});
+    ++handedIn_;
 }
 
 void AttemptRecorder::addMetric(const QString& name, double value, const QString& unit)
 {
     std::lock_guard lock(mutex_);
+    if (finished_) throw DbError(QStringLiteral("attempt %1 is finished; nothing more is recorded").arg(attemptId_));
     pending_.metrics.push_back(MetricRecord{name, value, unit});
     ++handedIn_;
 }
@@ -56,6 +56,7 @@ void AttemptRecorder::addMetric(const QString& name, double value, const QString
 void AttemptRecorder::addRecordingChunk(double t0_s, double t1_s, const QString& format, const QByteArray& data)
 {
     std::lock_guard lock(mutex_);
+    if (finished_) throw DbError(QStringLiteral("attempt %1 is finished; nothing more is recorded").arg(attemptId_));
     pending_.chunks.push_back(RecordingChunk{0, t0_s, t1_s, format, data});
     ++handedIn_;
 }

@@ -42,6 +42,7 @@ public:
 
     qint64 attemptId() const { return attemptId_; }
 
+    // Queue for the next commit. Throw DbError once the attempt is finished.
     void addEvent(double t_s, const QString& type, const QString& payloadJson = QStringLiteral("{}"));
     void addMetric(const QString& name, double value, const QString& unit);
     void addRecordingChunk(double t0_s, double t1_s, const QString& format, const QByteArray& data);

@@ -41,11 +41,11 @@ QDateTime parseUtc(const QString& text)
 void createOwnerOnlyFile(const QString& path)
 {
     QFile f(path);
-    // The permissions are set before anything is written, so no byte of the file
-    // is ever readable by others; SQLite gives -wal and -shm the same mode.
-    if (!f.open(QIODevice::WriteOnly | QIODevice::NewOnly))
+    // Created with mode 0600 (not chmod-ed afterwards), so no byte of the file is
+    // ever readable by others; SQLite gives -wal and -shm the same mode.
+    if (!f.open(QIODevice::WriteOnly | QIODevice::NewOnly, QFileDevice::ReadOwner | QFileDevice::WriteOwner))
         throw DbError(QStringLiteral("cannot create %1: %2").arg(path, f.errorString()));
-    if (!f.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner))
+    if (!f.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner))  // in case the umask took more
         throw DbError(QStringLiteral("cannot make %1 owner-only: %2").arg(path, f.errorString()));
 }
 

@@ -38,9 +38,7 @@ void handler(QtMsgType type, const QMessageLogContext& ctx, const QString& msg)
         QMutexLocker lock(&s.mutex);
         if (QFileInfo(s.path).size() >= s.maxBytes) rotate(s);
         QFile f(s.path);
-        const bool isNew = !f.exists();
-        if (f.open(QIODevice::Append | QIODevice::Text)) {
-            if (isNew) f.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+        if (f.open(QIODevice::Append | QIODevice::Text, QFileDevice::ReadOwner | QFileDevice::WriteOwner)) {
             const char* level = type == QtWarningMsg ? "warning" : type == QtCriticalMsg ? "critical" : "fatal";
             f.write(QStringLiteral("%1 %2 %3\n")
                         .arg(QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs), QLatin1String(level), msg)

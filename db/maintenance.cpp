@@ -107,6 +107,14 @@ RestoreResult restoreDatabase(const QString& backupFile, const QString& targetPa
     return result;
 }
 
+QStringList listBackups(const QString& dir)
+{
+    QStringList out;
+    for (const QFileInfo& fi : QDir(dir).entryInfoList({QStringLiteral("*.sqlite")}, QDir::Files, QDir::Time))
+        out << fi.absoluteFilePath();
+    return out;
+}
+
 CheckReport checkDatabase(Database& db, std::chrono::milliseconds staleAfter)
 {
     CheckReport r;

@@ -29,6 +29,10 @@ struct RestoreResult {
 // restored file. Throws DbError, IntegrityError, NewerSchemaError.
 RestoreResult restoreDatabase(const QString& backupFile, const QString& targetPath);
 
+// The *.sqlite files in `dir` (e.g. Database::backupDirFor(path)), newest first:
+// what the GUI offers when the file fails its integrity check.
+QStringList listBackups(const QString& dir);
+
 struct CheckReport {
     QString path;
     int schemaVersion = 0;

@@ -140,11 +140,10 @@ int userOne(const CliContext& ctx, const QString& sub, QStringList args)
         const QByteArray doc = QJsonDocument(db::exportTraineeData(d, admin, u->id)).toJson(QJsonDocument::Indented);
         if (out) {
             QFile f(*out);
-            if (!f.open(QIODevice::WriteOnly | QIODevice::NewOnly)) {
+            if (!f.open(QIODevice::WriteOnly | QIODevice::NewOnly, QFileDevice::ReadOwner | QFileDevice::WriteOwner)) {
                 printErr(QStringLiteral("cannot write %1: %2").arg(*out, f.errorString()));
                 return 1;
             }
-            f.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
             f.write(doc);
         } else {
             printOut(QString::fromUtf8(doc));

@@ -1,6 +1,6 @@
 # db tests: real SQLite files in temporary folders.
 set(_db_common db_test_util.h)
-foreach(t migrations accounts access_control audit_log attempt_recorder concurrency backup_restore trainee_data)
+foreach(t migrations accounts access_control audit_log attempt_recorder concurrency backup_restore trainee_data log_file password_storage)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tst_${t}.cpp)
         microsim_add_test(tst_${t} SOURCES tst_${t}.cpp ${_db_common} LIBS db LABEL db)
     endif()

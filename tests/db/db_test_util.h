@@ -41,4 +41,21 @@ inline Population populate(db::Database& d)
     return p;
 }
 
+// Writes a populated database to `path` (which must not exist), copied from one
+// built once per test process: the Argon2id hashes cost ~0.1-0.5 s each.
+inline Population populatedCopy(const QString& path)
+{
+    static QTemporaryDir dir;
+    static QString golden;
+    static Population p;
+    if (golden.isEmpty()) {
+        golden = dir.filePath(QStringLiteral("golden.sqlite"));
+        db::Database d(golden);
+        p = populate(d);
+    }  // closing the last connection folds the WAL into the file
+    QFile::copy(golden, path);
+    QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    return p;
+}
+
 }  // namespace dbtest

@@ -1,12 +1,9 @@
-// Accounts: Argon2id hashes, first-start admin, lockout with back-off, password
-// change, deactivation, owner-only files and no plaintext password anywhere.
+// Accounts: first-start admin, validation, login outcomes, lockout with
+// back-off, password change and reset, deactivation.
 #include "db_test_util.h"
 
 #include <db/attempt_repository.h>
 #include <db/audit_log.h>
-#include <db/log_file.h>
-#include <db/maintenance.h>
-#include <db/password_hash.h>
 
 #include <QtTest>
 
@@ -15,29 +12,14 @@ using namespace db;
 class TstAccounts : public QObject {
     Q_OBJECT
 private slots:
-    void hashesAreArgon2id();
     void firstStartCreatesOnlyTheAdmin();
     void refusesBadAccounts();
     void loginOutcomes();
     void lockoutBacksOff();
     void passwordChangeAndReset();
     void deactivationKeepsRecords();
-    void filesAreOwnerOnly();
-    void noPlaintextPasswordAnywhere();
 };
 
-void TstAccounts::hashesAreArgon2id()
-{
-    const QByteArray a = hashPassword(QStringLiteral("Tr0ub4dor&3"));
-    const QByteArray b = hashPassword(QStringLiteral("Tr0ub4dor&3"));
-    QVERIFY2(a.startsWith("$argon2id$"), a.constData());
-    QVERIFY(a != b);  // salted
-    QVERIFY(verifyPassword(a, QStringLiteral("Tr0ub4dor&3")));
-    QVERIFY(verifyPassword(b, QStringLiteral("Tr0ub4dor&3")));
-    QVERIFY(!verifyPassword(a, QStringLiteral("Tr0ub4dor&4")));
-    QVERIFY(!verifyPassword(a, QString()));
-    QVERIFY(!verifyPassword(QByteArray("garbage"), QStringLiteral("Tr0ub4dor&3")));
-}
 
 void TstAccounts::firstStartCreatesOnlyTheAdmin()
 {
@@ -133,8 +115,8 @@ void TstAccounts::lockoutBacksOff()
 void TstAccounts::passwordChangeAndReset()
 {
     QTemporaryDir tmp;
+    const auto p = dbtest::populatedCopy(tmp.filePath(QStringLiteral("a.sqlite")));
     Database d(tmp.filePath(QStringLiteral("a.sqlite")));
-    const auto p = dbtest::populate(d);
     AccountRepository acc(d);
     QVERIFY_THROWS_EXCEPTION(AccessDenied, acc.changePassword(p.trainee, QStringLiteral("not-my-pass"), QStringLiteral("new-pass-22")));
     QVERIFY_THROWS_EXCEPTION(DbError, acc.changePassword(p.trainee, QStringLiteral("tina-pass-1"), QStringLiteral("short")));
@@ -155,8 +137,8 @@ void TstAccounts::passwordChangeAndReset()
 void TstAccounts::deactivationKeepsRecords()
 {
     QTemporaryDir tmp;
+    const auto p = dbtest::populatedCopy(tmp.filePath(QStringLiteral("a.sqlite")));
     Database d(tmp.filePath(QStringLiteral("a.sqlite")));
-    const auto p = dbtest::populate(d);
     AccountRepository acc(d);
     AttemptRepository att(d);
     AttemptStart s;
@@ -180,70 +162,7 @@ void TstAccounts::deactivationKeepsRecords()
     QVERIFY(acc.authenticate(QStringLiteral("tina"), QStringLiteral("tina-pass-1")));
 }
 
-void TstAccounts::filesAreOwnerOnly()
-{
-    QTemporaryDir tmp;
-    const QString path = tmp.filePath(QStringLiteral("sub/dir/o.sqlite"));
-    Database d(path);
-    const auto p = dbtest::populate(d);
-    const auto ownerOnly = QFileDevice::ReadOwner | QFileDevice::WriteOwner;
-    const auto others = QFileDevice::ReadGroup | QFileDevice::WriteGroup | QFileDevice::ReadOther | QFileDevice::WriteOther |
-                        QFileDevice::ExeGroup | QFileDevice::ExeOther;
-    for (const QString& f : {path, path + QStringLiteral("-wal"), path + QStringLiteral("-shm")}) {
-        QVERIFY2(QFileInfo::exists(f), qPrintable(f));
-        QVERIFY2((QFileInfo(f).permissions() & others) == 0, qPrintable(f));
-        QVERIFY((QFileInfo(f).permissions() & ownerOnly) == ownerOnly);
-    }
-    QVERIFY((QFileInfo(QFileInfo(path).absolutePath()).permissions() & others) == 0);
-    const QString backup = backupDatabase(d, p.admin, tmp.filePath(QStringLiteral("b.sqlite")));
-    QVERIFY((QFileInfo(backup).permissions() & others) == 0);
-}
 
-void TstAccounts::noPlaintextPasswordAnywhere()
-{
-    QTemporaryDir tmp;
-    const QString path = tmp.filePath(QStringLiteral("p.sqlite"));
-    const QString log = tmp.filePath(QStringLiteral("microsim.log"));
-    installLogFile(log);
-    const QStringList secrets{QStringLiteral("Zebra-Quartz-9041"), QStringLiteral("Wrong-Guess-7733"), QStringLiteral("Next-Secret-5512"),
-                              QStringLiteral("Pässwört-Ünïcode-1")};
-    {
-        Database d(path);
-        AccountRepository acc(d);
-        const User admin = acc.createUser(QStringLiteral("admin"), QString(), Role::Admin, secrets[0]);
-        acc.createUser(admin, QStringLiteral("uni"), QString(), Role::Trainee, secrets[3]);
-        QVERIFY(!acc.authenticate(QStringLiteral("admin"), secrets[1]));
-        QVERIFY(acc.authenticate(QStringLiteral("admin"), secrets[0]));
-        QVERIFY(acc.authenticate(QStringLiteral("uni"), secrets[3]));
-        acc.changePassword(admin, secrets[0], secrets[2]);
-        // A failing call whose message reaches the log.
-        try {
-            acc.changePassword(admin, secrets[1], secrets[0]);
-        } catch (const DbError& e) {
-            qWarning("%s", qPrintable(e.message()));
-        }
-        backupDatabase(d, admin, tmp.filePath(QStringLiteral("backup.sqlite")));
-        // Read the files while the WAL still holds the recent pages...
-        const QByteArray live = dbtest::readWithSidecars(path);
-        for (const QString& s : secrets) {
-            QVERIFY2(!live.contains(s.toUtf8()), qPrintable(s));
-            QVERIFY2(!live.contains(QByteArray(reinterpret_cast<const char*>(s.utf16()), s.size() * 2)), qPrintable(s));
-        }
-        QVERIFY(live.contains("$argon2id$"));  // the hashes are there, so the grep looks at the right bytes
-    }
-    uninstallLogFile();
-    // ...and after the WAL was folded into the file.
-    QVERIFY(QFileInfo::exists(log));
-    QVERIFY(dbtest::readAll(log).contains("current password is wrong"));
-    for (const QString& f : {path, tmp.filePath(QStringLiteral("backup.sqlite")), log}) {
-        const QByteArray bytes = dbtest::readWithSidecars(f);
-        QVERIFY(!bytes.isEmpty());
-        for (const QString& s : secrets) {
-            QVERIFY2(!bytes.contains(s.toUtf8()), qPrintable(f + QLatin1Char(' ') + s));
-            QVERIFY2(!bytes.contains(QByteArray(reinterpret_cast<const char*>(s.utf16()), s.size() * 2)), qPrintable(f));
-        }
-    }
-}
 
 QTEST_GUILESS_MAIN(TstAccounts)
 #include "tst_accounts.moc"

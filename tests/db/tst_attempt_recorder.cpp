@@ -35,8 +35,8 @@ void TstAttemptRecorder::init()
 {
     tmp_ = std::make_unique<QTemporaryDir>();
     path_ = tmp_->filePath(QStringLiteral("r.sqlite"));
+    p_ = dbtest::populatedCopy(path_);
     db_ = std::make_unique<Database>(path_);
-    p_ = dbtest::populate(*db_);
 }
 
 void TstAttemptRecorder::cleanup()
@@ -79,6 +79,8 @@ void TstAttemptRecorder::recordsALessonAttempt()
         AttemptResult r;
         r.score = 80.0;
         rec.finish(r);
+        QVERIFY_THROWS_EXCEPTION(DbError, rec.addEvent(6.0, QStringLiteral("late")));
+        QVERIFY_THROWS_EXCEPTION(DbError, rec.finish(r));
     }
     const auto a = AttemptRepository(*db_).get(p_.trainee, id);
     QCOMPARE(a->state, AttemptState::Completed);

@@ -24,8 +24,8 @@ private slots:
 void TstAuditLog::changesAreAudited()
 {
     QTemporaryDir tmp;
+    const auto p = dbtest::populatedCopy(tmp.filePath(QStringLiteral("a.sqlite")));
     Database d(tmp.filePath(QStringLiteral("a.sqlite")));
-    const auto p = dbtest::populate(d);
     LessonRepository les(d);
     const PassThreshold t = les.setThreshold(p.admin, QStringLiteral("handling-basics"), 72.5, QStringLiteral("committee 2026-11"),
                                              QStringLiteral("raised after pilot"));
@@ -55,8 +55,8 @@ void TstAuditLog::changesAreAudited()
 void TstAuditLog::refusedChangeWritesNoEntry()
 {
     QTemporaryDir tmp;
+    const auto p = dbtest::populatedCopy(tmp.filePath(QStringLiteral("a.sqlite")));
     Database d(tmp.filePath(QStringLiteral("a.sqlite")));
-    const auto p = dbtest::populate(d);
     const int before = verifyAuditChain(d).entries;
     // Fails after its audit line would have been written: the whole change rolls back.
     QVERIFY_THROWS_EXCEPTION(DbError, LessonRepository(d).setThreshold(p.admin, QStringLiteral("x"), 1, QString(), QString()));
@@ -68,8 +68,8 @@ void TstAuditLog::refusedChangeWritesNoEntry()
 void TstAuditLog::isAppendOnly()
 {
     QTemporaryDir tmp;
+    dbtest::populatedCopy(tmp.filePath(QStringLiteral("a.sqlite")));
     Database d(tmp.filePath(QStringLiteral("a.sqlite")));
-    dbtest::populate(d);
     QVERIFY_THROWS_EXCEPTION(DbError, d.query(QStringLiteral("UPDATE audit_log SET actor = 'someone' WHERE id = 1")));
     QVERIFY_THROWS_EXCEPTION(DbError, d.query(QStringLiteral("DELETE FROM audit_log WHERE id = 2")));
     QVERIFY(verifyAuditChain(d).ok());
@@ -91,8 +91,8 @@ void TstAuditLog::chainReportsTampering()
     QFETCH(QString, tamper);
     QFETCH(QString, expect);
     QTemporaryDir tmp;
+    dbtest::populatedCopy(tmp.filePath(QStringLiteral("a.sqlite")));
     Database d(tmp.filePath(QStringLiteral("a.sqlite")));
-    dbtest::populate(d);
     QVERIFY(verifyAuditChain(d).ok());
     // Someone with the sqlite3 shell: drops the guard and edits.
     d.query(QStringLiteral("DROP TRIGGER audit_log_no_update"));

@@ -63,6 +63,7 @@ void TstBackupRestore::backupAndRestoreRoundTrip()
     {
         Database d(path);
         QCOMPARE(backupDatabase(d, p_.admin, backup), backup);
+        QCOMPARE(listBackups(tmp_.filePath(QStringLiteral("saved"))), QStringList{backup});
         // Later work that the restore will roll back.
         AccountRepository(d).createUser(p_.admin, QStringLiteral("late"), QString(), Role::Trainee, QStringLiteral("late-pass-1"));
         QCOMPARE(AccountRepository(d).userCount(), 6);

@@ -13,6 +13,8 @@
 #include <QProcess>
 #include <QtTest>
 
+#include <algorithm>
+
 using namespace db;
 
 class TstCrashSafety : public QObject {
@@ -34,12 +36,7 @@ void TstCrashSafety::killedWriterLosesNothingCommitted()
     QFETCH(int, runMs);
     QTemporaryDir tmp;
     const QString path = tmp.filePath(QStringLiteral("crash.sqlite"));
-    User trainee;
-    {
-        Database d(path);
-        const auto p = dbtest::populate(d);
-        trainee = p.trainee;
-    }
+    const User trainee = dbtest::populatedCopy(path).trainee;
     QProcess child;
     child.setProgram(QStringLiteral(MICROSIM_BIN_DIR "/db_crash_writer"));
     child.setArguments({path, QString::number(trainee.id)});
@@ -52,7 +49,13 @@ void TstCrashSafety::killedWriterLosesNothingCommitted()
     qint64 attemptId = 0;
     QByteArray buffer;
     bool started = false;
-    while (!started || clock.elapsed() < runMs) {
+    // Runs at least runMs, and until >100 events are older than a second (a
+    // loaded machine hands in fewer per second).
+    const auto enoughOldEvents = [&] {
+        return std::count_if(seenAt.begin(), seenAt.end(), [&](qint64 t) { return t < clock.elapsed() - 1000; }) > 100;
+    };
+    while (!started || clock.elapsed() < runMs || !enoughOldEvents()) {
+        QVERIFY2(!started || clock.elapsed() < 60000, "the writer is far too slow");
         QVERIFY2(child.state() == QProcess::Running, "the writer died on its own");
         child.waitForReadyRead(50);
         buffer += child.readAllStandardOutput();

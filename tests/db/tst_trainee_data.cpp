@@ -40,8 +40,8 @@ static qint64 recordAttempt(Database& d, const User& u, const QString& marker)
 void TstTraineeData::exportHoldsEverything()
 {
     QTemporaryDir tmp;
+    const auto p = dbtest::populatedCopy(tmp.filePath(QStringLiteral("e.sqlite")));
     Database d(tmp.filePath(QStringLiteral("e.sqlite")));
-    const auto p = dbtest::populate(d);
     recordAttempt(d, p.trainee, QStringLiteral("first"));
     recordAttempt(d, p.trainee, QStringLiteral("second"));
     recordAttempt(d, p.otherTrainee, QStringLiteral("not-hers"));
@@ -68,10 +68,9 @@ void TstTraineeData::deletionLeavesNoPersonalData()
 {
     QTemporaryDir tmp;
     const QString path = tmp.filePath(QStringLiteral("d.sqlite"));
-    dbtest::Population p;
+    const dbtest::Population p = dbtest::populatedCopy(path);
     {
         Database d(path);
-        p = dbtest::populate(d);
         recordAttempt(d, p.trainee, QStringLiteral("Tina-Marker-Event"));
         recordAttempt(d, p.otherTrainee, QStringLiteral("Otto-Marker-Event"));
         d.query(QStringLiteral("PRAGMA wal_checkpoint(TRUNCATE)"));
@@ -100,8 +99,8 @@ void TstTraineeData::deletionLeavesNoPersonalData()
 void TstTraineeData::onlyTraineesAreDeleted()
 {
     QTemporaryDir tmp;
+    const auto p = dbtest::populatedCopy(tmp.filePath(QStringLiteral("o.sqlite")));
     Database d(tmp.filePath(QStringLiteral("o.sqlite")));
-    const auto p = dbtest::populate(d);
     QVERIFY_THROWS_EXCEPTION(DbError, deleteTraineeData(d, p.admin, p.supervisor.id));
     QVERIFY_THROWS_EXCEPTION(AccessDenied, deleteTraineeData(d, p.supervisor, p.trainee.id));
     QVERIFY(AccountRepository(d).userById(p.admin, p.trainee.id).has_value());
