@@ -78,6 +78,9 @@ User AccountRepository::insertUser(const Actor& a, const QString& rawName, const
     const QString hash = QString::fromLatin1(hashPassword(password));  // slow: before taking the write lock
     const QString now = utcNow();
     WriteTransaction tx(db_);
+    // Checked again under the write lock: two set-up dialogs racing make one admin.
+    if (a.system && db_.scalar(QStringLiteral("SELECT COUNT(*) FROM users")).toInt() > 0)
+        throw AccessDenied(QStringLiteral("accounts exist already: only an administrator may create accounts"));
     if (db_.scalar(QStringLiteral("SELECT COUNT(*) FROM users WHERE name = ?"), {name}).toInt() > 0)
         throw DbError(QStringLiteral("the user name '%1' is taken").arg(name));
     QSqlQuery q = db_.query(QStringLiteral("INSERT INTO users (name, display_name, role, password_hash, active, created_at, "
