@@ -2,6 +2,7 @@
 // lives in app/cli/ and calls into simcore, curriculum and db.
 #include "cli/cli_command.h"
 
+#include <db/log_file.h>
 #include <simcore/version.h>
 
 #include <QCoreApplication>
@@ -31,6 +32,7 @@ int main(int argc, char** argv)
     QCoreApplication::setOrganizationName(QStringLiteral("MicroSim"));
     QCoreApplication::setApplicationVersion(QStringLiteral(MICROSIM_VERSION_STRING));
 
+    db::installLogFile();
     QStringList args = app.arguments().mid(1);
     CliContext ctx;
     bool missing = false;

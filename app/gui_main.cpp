@@ -2,6 +2,9 @@
 // the main window.
 #include <db/account_repository.h>
 #include <db/database.h>
+#include <db/errors.h>
+#include <db/log_file.h>
+#include <ui/damaged_database_dialog.h>
 #include <ui/login_dialog.h>
 #include <ui/main_window.h>
 #include <ui/setup_dialog.h>
@@ -30,15 +33,20 @@ int main(int argc, char** argv)
     parser.addOption(langOption);
     parser.process(app);
     ui::installTranslations(app, parser.value(langOption));
+    db::installLogFile();
 
     const QString path = parser.isSet(dbOption) ? parser.value(dbOption) : db::Database::defaultPath();
     std::unique_ptr<db::Database> database;
-    try {
-        database = std::make_unique<db::Database>(path);
-    } catch (const db::DbError& e) {
-        QMessageBox::critical(nullptr, QApplication::translate("main", "MicroSim"),
-                              QApplication::translate("main", "The database cannot be opened:\n%1").arg(e.message()));
-        return 1;
+    for (int attempt = 0; !database; ++attempt) {
+        try {
+            database = std::make_unique<db::Database>(path);
+        } catch (const db::IntegrityError& e) {
+            if (attempt > 0 || !ui::offerRestoreFromBackup(path, e.problems())) return 1;
+        } catch (const db::DbError& e) {
+            QMessageBox::critical(nullptr, QApplication::translate("main", "MicroSim"),
+                                  QApplication::translate("main", "The database cannot be opened:\n%1").arg(e.message()));
+            return 1;
+        }
     }
     db::AccountRepository accounts(*database);
     if (accounts.userCount() == 0) {

@@ -3,6 +3,7 @@
 #include <db/account_repository.h>
 #include <db/database.h>
 
+#include <QDateTime>
 #include <QDialogButtonBox>
 #include <QFormLayout>
 #include <QLabel>
@@ -53,16 +54,29 @@ void LoginDialog::tryLogin()
         message_->setText(tr("Enter your user name."));
         return;
     }
+    db::LoginResult result;
     try {
-        user_ = accounts_.authenticate(name_->text(), password_->text());
+        result = accounts_.login(name_->text(), password_->text());
     } catch (const db::DbError& e) {
         message_->setText(tr("The database could not be read: %1").arg(e.message()));
         return;
     }
     password_->clear();
-    if (!user_) {
+    switch (result.status) {
+    case db::LoginStatus::Ok:
+        user_ = result.user;
+        break;
+    case db::LoginStatus::BadCredentials:
         message_->setText(tr("Unknown user name or wrong password."));
         password_->setFocus();
+        return;
+    case db::LoginStatus::LockedOut: {
+        const qint64 seconds = std::max<qint64>(1, QDateTime::currentDateTimeUtc().secsTo(result.lockedUntil));
+        message_->setText(tr("Too many failed attempts. Try again in %n second(s).", nullptr, int(seconds)));
+        return;
+    }
+    case db::LoginStatus::Deactivated:
+        message_->setText(tr("This account has been deactivated. Ask an administrator."));
         return;
     }
     accept();

@@ -85,7 +85,8 @@ void TstLoginDialog::setupRefusesShortOrMismatchedPasswords()
 void TstLoginDialog::loginAcceptsValidCredentials()
 {
     db::AccountRepository accounts(*db_);
-    accounts.createUser(QStringLiteral("resident1"), QStringLiteral("Ana Resident"), db::Role::Trainee,
+    const db::User admin = accounts.createUser(QStringLiteral("chief"), {}, db::Role::Admin, QStringLiteral("admin-passphrase"));
+    accounts.createUser(admin, QStringLiteral("resident1"), QStringLiteral("Ana Resident"), db::Role::Trainee,
                         QStringLiteral("s3cret-passphrase"));
     ui::LoginDialog dlg(accounts);
     dlg.show();
@@ -101,7 +102,8 @@ void TstLoginDialog::loginAcceptsValidCredentials()
 void TstLoginDialog::loginRefusesWrongPassword()
 {
     db::AccountRepository accounts(*db_);
-    accounts.createUser(QStringLiteral("resident1"), {}, db::Role::Trainee, QStringLiteral("s3cret-passphrase"));
+    const db::User admin = accounts.createUser(QStringLiteral("chief"), {}, db::Role::Admin, QStringLiteral("admin-passphrase"));
+    accounts.createUser(admin, QStringLiteral("resident1"), {}, db::Role::Trainee, QStringLiteral("s3cret-passphrase"));
     ui::LoginDialog dlg(accounts);
     dlg.show();
     QTest::keyClicks(child<QLineEdit>(dlg, "loginName"), QStringLiteral("resident1"));
