@@ -6,5 +6,5 @@ add_library(ui STATIC ${UI_SOURCES})
 target_include_directories(ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(ui
     PUBLIC Qt6::Widgets curriculum db simcore
-    PRIVATE Qt6::3DCore Qt6::3DRender Qt6::3DExtras Qt6::3DInput)
+    PRIVATE Qt6::3DCore Qt6::3DRender Qt6::3DExtras Qt6::3DInput Qt6::3DLogic)
 microsim_target_defaults(ui)

@@ -1,19 +1,30 @@
 #include "viewport_widget.h"
 
+#include "instrument_input.h"
+#include "scene_effect.h"
+#include "snapshot_source.h"
+#include "stereo_frame_graph.h"
 #include "surface_mesh.h"
+#include "tube_geometry.h"
 
 #include <Qt3DCore/QEntity>
 #include <Qt3DCore/QTransform>
-#include <Qt3DExtras/QDiffuseSpecularMaterial>
-#include <Qt3DExtras/QForwardRenderer>
 #include <Qt3DExtras/Qt3DWindow>
+#include <Qt3DLogic/QFrameAction>
 #include <Qt3DRender/QCamera>
-#include <Qt3DRender/QDirectionalLight>
+#include <Qt3DRender/QCameraLens>
+#include <Qt3DRender/QMaterial>
 #include <Qt3DRender/QRenderCapture>
 #include <Qt3DRender/QRenderSettings>
+#include <Qt3DRender/QTexture>
 
-#include <QMatrix4x4>
+#include <QElapsedTimer>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QQuaternion>
 #include <QVBoxLayout>
+#include <QWheelEvent>
 
 #include <cmath>
 #include <map>
@@ -24,72 +35,164 @@ namespace ui {
 using viewport::SurfaceMesh;
 
 namespace {
-// A camera that frames the whole field from above (the microscope looks down −z).
-constexpr float kFieldOfViewDeg = 20.f;
+
+constexpr int kThreadSides = 6;
+constexpr int kNeedleSegments = 24;
+constexpr float kBackgroundHalfSize_mm = 150.f;
+constexpr float kBackgroundDepth_mm = 1.0f;  // below the lowest vessel point
+const QVector3D kTowardsLight = QVector3D(-0.3f, -0.4f, 1.f).normalized();
+
+QMatrix4x4 poseMatrix(const simcore::RenderPose& pose)
+{
+    QMatrix4x4 m;
+    m.translate(float(pose.position_mm[0]), float(pose.position_mm[1]), float(pose.position_mm[2]));
+    m.rotate(QQuaternion(float(pose.orientation_wxyz[0]), float(pose.orientation_wxyz[1]), float(pose.orientation_wxyz[2]),
+                         float(pose.orientation_wxyz[3]))
+                 .normalized());
+    return m;
+}
+
+QColor toColour(const simcore::RenderColour& c) { return QColor::fromRgbF(c[0], c[1], c[2]); }
 
 struct DrawnObject {
     std::uint64_t topologyRevision = ~std::uint64_t(0);
     std::vector<std::unique_ptr<SurfaceMesh>> surfaces;
 };
+
+struct DrawnThread {
+    std::unique_ptr<SurfaceMesh> tube;
+    std::size_t pointCount = 0;
+    std::vector<float> points;
+    std::unique_ptr<SurfaceMesh> needle;
+    Qt3DCore::QTransform* needlePose = nullptr;
+    simcore::RenderNeedle needleShape;
+};
+
+struct DrawnPart {
+    std::unique_ptr<SurfaceMesh> mesh;
+    Qt3DCore::QTransform* hinge = nullptr;  // jaws only
+    simcore::RenderPart def;
+};
+
+struct DrawnInstrument {
+    Qt3DCore::QEntity* entity = nullptr;
+    Qt3DCore::QTransform* pose = nullptr;
+    std::uint64_t partsRevision = ~std::uint64_t(0);
+    std::vector<DrawnPart> parts;
+    DrawnInstrument() = default;
+    DrawnInstrument(const DrawnInstrument&) = delete;
+    DrawnInstrument& operator=(const DrawnInstrument&) = delete;
+    ~DrawnInstrument()
+    {
+        parts.clear();  // their entities hang from `entity`
+        delete entity;
+    }
+};
+
 }  // namespace
 
 struct ViewportWidget::Impl {
     Qt3DExtras::Qt3DWindow* window = nullptr;
     QWidget* container = nullptr;
     Qt3DCore::QEntity* root = nullptr;
-    Qt3DRender::QRenderCapture* capture = nullptr;
-    std::map<simcore::SurfaceTag, Qt3DExtras::QDiffuseSpecularMaterial*> materials;
+    viewport::EyeCameras cameras;
+    std::unique_ptr<viewport::StereoFrameGraph> graph;
+    viewport::SceneEffect* effect = nullptr;
+    std::map<QRgb, Qt3DRender::QMaterial*> materials;
     std::map<std::string, DrawnObject> objects;
-    Eigen::AlignedBox3d bounds;
+    std::map<std::string, DrawnThread> threads;
+    std::map<std::string, std::unique_ptr<DrawnInstrument>> instruments;
+    std::unique_ptr<SurfaceMesh> background;
+    Qt3DCore::QTransform* backgroundTransform = nullptr;
+    Eigen::AlignedBox3d bounds;  // of the vessels: what the default view frames
+    MicroscopeCamera camera;
+    std::optional<MicroscopeView> defaultView;
+    InstrumentInput* input = nullptr;
+    SnapshotSource* source = nullptr;
+    simcore::RenderSnapshot shown;
+    std::uint64_t lastCountedId = 0;
+    bool pendingFresh = false;
+    FrameStats stats;
+    QElapsedTimer clock;
+    QPoint lastMouse;
+    Qt::MouseButtons dragButtons;
 
-    Qt3DExtras::QDiffuseSpecularMaterial* material(simcore::SurfaceTag tag)
+    Qt3DRender::QMaterial* material(const QColor& c)
     {
-        auto& m = materials[tag];
-        if (!m) {
-            m = new Qt3DExtras::QDiffuseSpecularMaterial(root);
-            const QColor c = ViewportWidget::colourFor(tag);
-            m->setDiffuse(c);
-            m->setAmbient(c.darker(300));
-            m->setSpecular(QColor(35, 35, 35));
-            m->setShininess(30.f);
-        }
+        auto& m = materials[c.rgb()];
+        if (!m) m = effect->createMaterial(c, root);
         return m;
+    }
+
+    QColor surfaceColour(simcore::SurfaceTag tag, const std::optional<simcore::RenderColour>& override) const
+    {
+        if (!override) return ViewportWidget::colourFor(tag);
+        const QColor base = toColour(*override);
+        switch (tag) {
+        case simcore::SurfaceTag::Lumen: return base.darker(150);
+        case simcore::SurfaceTag::CutEnd: return base.lighter(125);
+        default: return base;
+        }
+    }
+
+    float aspect(Eye) const
+    {
+        const qreal w = std::max(1, window->width()), h = std::max(1, window->height());
+        const StereoMode m = graph->mode();
+        const bool halves = m == StereoMode::SideBySide || m == StereoMode::CrossEyed;
+        return float((halves ? 0.5 * w : w) / h);
     }
 };
 
 ViewportWidget::ViewportWidget(QWidget* parent) : QWidget(parent), d(std::make_unique<Impl>())
 {
     setObjectName(QStringLiteral("viewport"));
-    d->window = new Qt3DExtras::Qt3DWindow();
-    d->window->defaultFrameGraph()->setClearColor(backgroundColour());
+    // The shading effect is GLSL 3.30 for Qt3D's OpenGL renderer (see scene_effect.h).
+    qputenv("QT3D_RENDERER", "opengl");
+    d->window = new Qt3DExtras::Qt3DWindow(nullptr, Qt3DRender::API::OpenGL);
     // The display draws as fast as the screen allows, never waiting on the simulation.
     d->window->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::Always);
 
-    d->capture = new Qt3DRender::QRenderCapture();
-    d->window->activeFrameGraph()->setParent(d->capture);
-    d->window->setActiveFrameGraph(d->capture);
-
     d->root = new Qt3DCore::QEntity();
-    auto* lightEntity = new Qt3DCore::QEntity(d->root);
-    auto* light = new Qt3DRender::QDirectionalLight(lightEntity);
-    light->setWorldDirection(QVector3D(0.3f, 0.4f, -1.f).normalized());
-    light->setIntensity(1.0f);
-    lightEntity->addComponent(light);
+    for (Qt3DRender::QCamera** cam : {&d->cameras.centre, &d->cameras.left, &d->cameras.right, &d->cameras.light})
+        *cam = new Qt3DRender::QCamera(d->root);
+    d->graph = std::make_unique<viewport::StereoFrameGraph>(d->window, d->cameras, backgroundColour(), d->root);
+    d->effect = new viewport::SceneEffect(d->graph->shadowMap(), d->root);
+    d->window->setActiveFrameGraph(d->graph->root());
+
+    auto* frame = new Qt3DLogic::QFrameAction(d->root);
+    d->root->addComponent(frame);
+    connect(frame, &Qt3DLogic::QFrameAction::triggered, this, [this](float) { onFrame(); });
+
+    d->background = std::make_unique<SurfaceMesh>(d->root, d->material(backgroundColour()));
+    d->background->setTopology({0, 1, 2, 0, 2, 3});
+    const float s = kBackgroundHalfSize_mm;
+    d->background->setPositions({-s, -s, 0, s, -s, 0, s, s, 0, -s, s, 0});
+    d->backgroundTransform = new Qt3DCore::QTransform(d->background->entity());
+    d->background->entity()->addComponent(d->backgroundTransform);
     d->window->setRootEntity(d->root);
 
     d->container = QWidget::createWindowContainer(d->window, this);
     d->container->setObjectName(QStringLiteral("viewportContainer"));
     d->container->setMinimumSize(320, 240);
     d->container->setFocusPolicy(Qt::StrongFocus);
+    d->window->installEventFilter(this);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(d->container);
+
+    d->input = new InstrumentInput(this);
+    d->clock.start();
     resetView();
 }
 
 ViewportWidget::~ViewportWidget()
 {
-    d->objects.clear();  // entities go before the root they hang from
+    // Entities go before the root they hang from.
+    d->instruments.clear();
+    d->threads.clear();
+    d->objects.clear();
+    d->background.reset();
 }
 
 QColor ViewportWidget::colourFor(simcore::SurfaceTag tag)
@@ -105,72 +208,326 @@ QColor ViewportWidget::colourFor(simcore::SurfaceTag tag)
 
 // The blue-green of a surgical background mat: contrasts with tissue colours.
 QColor ViewportWidget::backgroundColour() { return QColor(38, 92, 102); }
+// Blue-black 10-0 nylon.
+QColor ViewportWidget::threadColour() { return QColor(25, 30, 60); }
 
 void ViewportWidget::showSnapshot(const simcore::RenderSnapshot& snapshot)
 {
-    const bool firstContent = d->objects.empty();
+    const bool firstContent = d->bounds.isEmpty();
     for (const simcore::RenderObject& o : snapshot.objects) {
         DrawnObject& drawn = d->objects[o.name];
         if (drawn.topologyRevision != o.topologyRevision || drawn.surfaces.size() != o.surfaces.size()) {
             drawn.surfaces.clear();
             for (const simcore::RenderSurface& s : o.surfaces) {
-                auto mesh = std::make_unique<SurfaceMesh>(d->root, d->material(s.tag));
+                auto mesh = std::make_unique<SurfaceMesh>(d->root, d->material(d->surfaceColour(s.tag, o.colour)));
                 mesh->setTopology(s.indices);
                 drawn.surfaces.push_back(std::move(mesh));
             }
             drawn.topologyRevision = o.topologyRevision;
         }
         for (auto& s : drawn.surfaces) s->setPositions(o.positions);
-        for (std::size_t i = 0; i + 2 < o.positions.size(); i += 3)
-            d->bounds.extend(Eigen::Vector3d(o.positions[i], o.positions[i + 1], o.positions[i + 2]));
+        if (firstContent)
+            for (std::size_t i = 0; i + 2 < o.positions.size(); i += 3)
+                d->bounds.extend(Eigen::Vector3d(o.positions[i], o.positions[i + 1], o.positions[i + 2]));
     }
-    if (firstContent) resetView();
+    for (auto it = d->objects.begin(); it != d->objects.end();) {
+        const bool present = std::any_of(snapshot.objects.begin(), snapshot.objects.end(),
+                                         [&](const simcore::RenderObject& o) { return o.name == it->first; });
+        it = present ? std::next(it) : d->objects.erase(it);
+    }
+
+    for (const simcore::RenderThread& t : snapshot.threads) {
+        DrawnThread& drawn = d->threads[t.name];
+        const std::size_t n = t.points.size() / 3;
+        if (!drawn.tube) drawn.tube = std::make_unique<SurfaceMesh>(d->root, d->material(t.colour ? toColour(*t.colour) : threadColour()));
+        if (t.points != drawn.points) {
+            const viewport::TubeGeometry g = viewport::buildTube(t.points, float(t.radius_mm), kThreadSides);
+            if (n != drawn.pointCount) drawn.tube->setTopology(g.indices);
+            drawn.tube->setPositions(g.positions);
+            drawn.pointCount = n;
+            drawn.points = t.points;
+        }
+        if (t.needle) {
+            const simcore::RenderNeedle& nd = *t.needle;
+            const bool reshape = !drawn.needle || nd.curveRadius_mm != drawn.needleShape.curveRadius_mm ||
+                                 nd.arc_rad != drawn.needleShape.arc_rad || nd.wireRadius_mm != drawn.needleShape.wireRadius_mm;
+            if (reshape) {
+                drawn.needle = std::make_unique<SurfaceMesh>(d->root, d->material(QColor(200, 200, 210)));
+                const viewport::TubeGeometry g = viewport::buildTube(
+                    viewport::arcPoints(nd.curveRadius_mm, nd.arc_rad, kNeedleSegments), float(nd.wireRadius_mm), 8);
+                drawn.needle->setTopology(g.indices);
+                drawn.needle->setPositions(g.positions);
+                drawn.needlePose = new Qt3DCore::QTransform(drawn.needle->entity());
+                drawn.needle->entity()->addComponent(drawn.needlePose);
+                drawn.needleShape = nd;
+            }
+            drawn.needlePose->setMatrix(poseMatrix(nd.pose));
+        } else {
+            drawn.needle.reset();
+            drawn.needlePose = nullptr;
+        }
+    }
+    for (auto it = d->threads.begin(); it != d->threads.end();) {
+        const bool present = std::any_of(snapshot.threads.begin(), snapshot.threads.end(),
+                                         [&](const simcore::RenderThread& t) { return t.name == it->first; });
+        it = present ? std::next(it) : d->threads.erase(it);
+    }
+
+    for (const simcore::RenderInstrument& in : snapshot.instruments) {
+        auto& slot = d->instruments[in.name];
+        if (!slot || slot->partsRevision != in.partsRevision || slot->parts.size() != in.parts.size()) {
+            slot = std::make_unique<DrawnInstrument>();
+            slot->entity = new Qt3DCore::QEntity(d->root);
+            slot->pose = new Qt3DCore::QTransform(slot->entity);
+            slot->entity->addComponent(slot->pose);
+            const QColor c = in.colour ? toColour(*in.colour) : QColor(180, 182, 190);
+            for (const simcore::RenderPart& p : in.parts) {
+                DrawnPart part;
+                part.def = p;
+                part.mesh = std::make_unique<SurfaceMesh>(slot->entity, d->material(c));
+                part.mesh->setTopology(p.indices);
+                part.mesh->setPositions(p.positions);
+                if (p.role == simcore::RenderPart::Role::Jaw) {
+                    part.hinge = new Qt3DCore::QTransform(part.mesh->entity());
+                    part.mesh->entity()->addComponent(part.hinge);
+                }
+                slot->parts.push_back(std::move(part));
+            }
+            slot->partsRevision = in.partsRevision;
+        }
+        slot->pose->setMatrix(poseMatrix(in.pose));
+        for (DrawnPart& p : slot->parts) {
+            if (!p.hinge) continue;
+            const QVector3D h(float(p.def.hinge_mm[0]), float(p.def.hinge_mm[1]), float(p.def.hinge_mm[2]));
+            const QVector3D axis(float(p.def.hingeAxis[0]), float(p.def.hingeAxis[1]), float(p.def.hingeAxis[2]));
+            QMatrix4x4 m;
+            m.translate(h);
+            m.rotate(float(qRadiansToDegrees(0.5 * p.def.openingSign * in.jawOpening_rad)), axis);
+            m.translate(-h);
+            p.hinge->setMatrix(m);
+        }
+    }
+    for (auto it = d->instruments.begin(); it != d->instruments.end();) {
+        const bool present = std::any_of(snapshot.instruments.begin(), snapshot.instruments.end(),
+                                         [&](const simcore::RenderInstrument& i) { return i.name == it->first; });
+        it = present ? std::next(it) : d->instruments.erase(it);
+    }
+
+    if (&snapshot != &d->shown) d->shown = snapshot;
+    if (snapshot.id != d->lastCountedId || firstContent) d->pendingFresh = true;
+    if (firstContent && !d->bounds.isEmpty()) {
+        d->backgroundTransform->setTranslation(QVector3D(0, 0, float(d->bounds.min().z()) - kBackgroundDepth_mm));
+        resetView();
+    }
 }
+
+void ViewportWidget::setSnapshotSource(SnapshotSource* source) { d->source = source; }
+const simcore::RenderSnapshot& ViewportWidget::shownSnapshot() const { return d->shown; }
+
+void ViewportWidget::onFrame()
+{
+    if (d->source && d->source->newestId() != d->shown.id) {
+        if (d->source->newest(d->shown)) showSnapshot(d->shown);
+    }
+    const bool fresh = d->pendingFresh;
+    d->pendingFresh = false;
+    d->lastCountedId = d->shown.id;
+    d->stats.frame(double(d->clock.nsecsElapsed()) * 1e-9, fresh);
+    emit frameDisplayed(fresh);
+}
+
+void ViewportWidget::setView(const MicroscopeView& view)
+{
+    d->camera.view = view;
+    d->camera.setMagnification(view.magnification);
+    updateCameras();
+}
+
+MicroscopeView ViewportWidget::view() const { return d->camera.view; }
+void ViewportWidget::setDefaultView(const std::optional<MicroscopeView>& view) { d->defaultView = view; }
 
 void ViewportWidget::resetView()
 {
-    Qt3DRender::QCamera* cam = d->window->camera();
-    const float aspect = d->container->height() > 0 ? float(d->container->width()) / float(d->container->height()) : 4.f / 3.f;
-    cam->lens()->setPerspectiveProjection(kFieldOfViewDeg, aspect, 1.f, 2000.f);
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    double radius = 5.0;
-    if (!d->bounds.isEmpty()) {
-        centre = d->bounds.center();
-        radius = std::max(0.5 * d->bounds.diagonal().norm(), 0.5);
+    if (d->defaultView) {
+        setView(*d->defaultView);
+        return;
     }
-    const double halfFov = 0.5 * kFieldOfViewDeg * M_PI / 180.0;
-    const double distance = 1.15 * radius / std::sin(halfFov) / std::min<double>(1.0, aspect);
-    cam->setUpVector(QVector3D(0, 1, 0));
-    cam->setViewCenter(QVector3D(float(centre.x()), float(centre.y()), float(centre.z())));
-    cam->setPosition(QVector3D(float(centre.x()), float(centre.y()), float(centre.z() + distance)));
+    MicroscopeView v;
+    if (!d->bounds.isEmpty()) {
+        const Eigen::Vector3d c = d->bounds.center(), e = d->bounds.sizes();
+        v.focus_mm = QVector3D(float(c.x()), float(c.y()), float(d->bounds.max().z()));
+        const float aspect = std::max(0.1f, d->aspect(Eye::Centre));
+        const double shortSide = std::max(e.x() / std::max(1.0, double(aspect)), e.y()) * 1.25;
+        v.magnification = MicroscopeCamera::kFieldAtUnitMagnification_mm / std::max(shortSide, 1e-3);
+    }
+    setView(v);
 }
 
-QPointF ViewportWidget::projectToPixel(const simcore::Vec3& p) const
+void ViewportWidget::setMagnification(double m)
 {
-    Qt3DRender::QCamera* cam = d->window->camera();
-    const QMatrix4x4 m = cam->projectionMatrix() * cam->viewMatrix();
-    const QVector4D clip = m * QVector4D(float(p.x()), float(p.y()), float(p.z()), 1.f);
-    const QVector3D ndc = clip.toVector3DAffine();
+    d->camera.setMagnification(m);
+    updateCameras();
+}
+
+void ViewportWidget::orbit(double dAzimuth_deg, double dElevation_deg)
+{
+    d->camera.orbit(dAzimuth_deg, dElevation_deg);
+    updateCameras();
+}
+
+void ViewportWidget::setStereoMode(StereoMode mode)
+{
+    if (mode == StereoMode::QuadBuffer) {
+        emit stereoFallback(stereoBuffersAvailable()
+                                ? tr("Quad-buffer stereo is not supported by this renderer; showing mono.")
+                                : tr("This display offers no stereo buffers; showing mono."));
+        mode = StereoMode::Mono;
+    }
+    if (mode != d->graph->mode()) d->graph->setMode(mode);
+    updateCameras();
+}
+
+StereoMode ViewportWidget::stereoMode() const { return d->graph->mode(); }
+
+void ViewportWidget::setEyeSeparation(double mm)
+{
+    d->camera.stereo.eyeSeparation_mm = std::max(0.0, mm);
+    updateCameras();
+}
+
+void ViewportWidget::setConvergenceDistance(double mm)
+{
+    d->camera.stereo.convergence_mm = std::max(1.0, mm);
+    updateCameras();
+}
+
+StereoGeometry ViewportWidget::stereoGeometry() const { return d->camera.stereo; }
+
+bool ViewportWidget::stereoBuffersAvailable()
+{
+    QSurfaceFormat f = QSurfaceFormat::defaultFormat();
+    f.setStereo(true);
+    QOpenGLContext ctx;
+    ctx.setFormat(f);
+    return ctx.create() && ctx.format().stereo();
+}
+
+void ViewportWidget::updateCameras()
+{
+    const MicroscopeCamera& mc = d->camera;
+    for (auto [cam, eye] : {std::pair{d->cameras.centre, Eye::Centre}, std::pair{d->cameras.left, Eye::Left},
+                            std::pair{d->cameras.right, Eye::Right}}) {
+        const QVector3D pos = mc.eyePosition(eye);
+        cam->setPosition(pos);
+        cam->setViewCenter(pos + mc.forward() * float(MicroscopeCamera::kWorkingDistance_mm));
+        cam->setUpVector(mc.up());
+        cam->lens()->setProjectionMatrix(mc.projectionMatrix(eye, d->aspect(eye)));
+    }
+    // The light: orthographic over the working field, from the lamp's direction.
+    const QVector3D centre = d->bounds.isEmpty() ? QVector3D()
+                                                 : QVector3D(float(d->bounds.center().x()), float(d->bounds.center().y()),
+                                                             float(d->bounds.center().z()));
+    QMatrix4x4 lightView, lightProj;
+    const QVector3D lightPos = centre + kTowardsLight * 150.f;
+    lightView.lookAt(lightPos, centre, QVector3D(0, 1, 0));
+    lightProj.ortho(-25.f, 25.f, -25.f, 25.f, 50.f, 300.f);
+    d->cameras.light->setPosition(lightPos);
+    d->cameras.light->setViewCenter(centre);
+    d->cameras.light->setUpVector(QVector3D(0, 1, 0));
+    d->cameras.light->lens()->setProjectionMatrix(lightProj);
+    d->effect->setLight(kTowardsLight, lightProj * lightView);
+    d->input->setViewAxes(mc.right(), mc.up(), mc.forward());
+    emit viewChanged();
+}
+
+QPointF ViewportWidget::projectToPixel(const simcore::Vec3& p, Eye eye) const
+{
+    const StereoMode mode = d->graph->mode();
+    if (mode == StereoMode::Mono || mode == StereoMode::QuadBuffer) eye = Eye::Centre;
+    else if (eye == Eye::Centre) eye = Eye::Left;
+    const QMatrix4x4 m = d->camera.projectionMatrix(eye, d->aspect(eye)) * d->camera.viewMatrix(eye);
+    const QVector3D ndc = (m * QVector4D(float(p.x()), float(p.y()), float(p.z()), 1.f)).toVector3DAffine();
     const qreal dpr = d->window->devicePixelRatio();
     const qreal w = d->window->width() * dpr, h = d->window->height() * dpr;
-    return {(ndc.x() + 1.0) * 0.5 * w, (1.0 - ndc.y()) * 0.5 * h};
+    const bool halves = mode == StereoMode::SideBySide || mode == StereoMode::CrossEyed;
+    if (!halves) return {(ndc.x() + 1.0) * 0.5 * w, (1.0 - ndc.y()) * 0.5 * h};
+    const bool leftHalf = (eye == Eye::Left) == (mode == StereoMode::SideBySide);
+    return {(ndc.x() + 1.0) * 0.25 * w + (leftHalf ? 0.0 : 0.5 * w), (1.0 - ndc.y()) * 0.5 * h};
 }
 
 void ViewportWidget::requestCapture()
 {
-    Qt3DRender::QRenderCaptureReply* reply = d->capture->requestCapture();
+    Qt3DRender::QRenderCaptureReply* reply = d->graph->capture()->requestCapture();
     connect(reply, &Qt3DRender::QRenderCaptureReply::completed, this, [this, reply] {
         emit captured(reply->image());
         reply->deleteLater();
     });
 }
 
+InstrumentInput* ViewportWidget::instrumentInput() const { return d->input; }
+FpsReport ViewportWidget::fpsReport() const { return d->stats.report(); }
+double ViewportWidget::displayFps() const { return d->stats.displayFps(); }
+double ViewportWidget::snapshotFps() const { return d->stats.snapshotFps(); }
+void ViewportWidget::resetFrameStats() { d->stats.reset(); }
+
+int ViewportWidget::sceneNodeCount() const
+{
+    return int(d->root->findChildren<Qt3DCore::QNode*>().size() + d->graph->root()->findChildren<Qt3DCore::QNode*>().size());
+}
+
 void ViewportWidget::resizeEvent(QResizeEvent* event)
 {
     QWidget::resizeEvent(event);
-    Qt3DRender::QCamera* cam = d->window->camera();
-    if (d->container->height() > 0)
-        cam->lens()->setAspectRatio(float(d->container->width()) / float(d->container->height()));
+    updateCameras();
+}
+
+bool ViewportWidget::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched != d->window) return QWidget::eventFilter(watched, event);
+    switch (event->type()) {
+    case QEvent::Resize: updateCameras(); break;
+    case QEvent::KeyPress: {
+        const auto* k = static_cast<QKeyEvent*>(event);
+        switch (k->key()) {
+        case Qt::Key_R: resetView(); return true;
+        case Qt::Key_Plus:
+        case Qt::Key_Equal: setMagnification(d->camera.view.magnification * 1.1); return true;
+        case Qt::Key_Minus: setMagnification(d->camera.view.magnification / 1.1); return true;
+        case Qt::Key_F1:
+        case Qt::Key_H: emit helpToggled(); return true;
+        default: return d->input->handleKey(*k);
+        }
+    }
+    case QEvent::MouseButtonPress: {
+        const auto* m = static_cast<QMouseEvent*>(event);
+        d->lastMouse = m->position().toPoint();
+        d->dragButtons = m->buttons();
+        return true;
+    }
+    case QEvent::MouseButtonRelease: d->dragButtons = static_cast<QMouseEvent*>(event)->buttons(); return true;
+    case QEvent::MouseMove: {
+        const auto* m = static_cast<QMouseEvent*>(event);
+        const QPoint delta = m->position().toPoint() - d->lastMouse;
+        d->lastMouse = m->position().toPoint();
+        const double pixels = std::max(1, std::min(d->window->width(), d->window->height()));
+        if (m->buttons() & Qt::LeftButton) {
+            d->input->drag(delta.x(), delta.y(), d->camera.fieldOfView_mm() / pixels, m->modifiers() & Qt::ControlModifier);
+        } else if (m->buttons() & Qt::RightButton) {
+            orbit(-0.4 * delta.x(), 0.4 * delta.y());
+        } else if (m->buttons() & Qt::MiddleButton) {
+            d->camera.panByField(-delta.x() / pixels, delta.y() / pixels);
+            updateCameras();
+        }
+        return true;
+    }
+    case QEvent::Wheel: {
+        const auto* w = static_cast<QWheelEvent*>(event);
+        setMagnification(d->camera.view.magnification * std::pow(1.1, w->angleDelta().y() / 120.0));
+        return true;
+    }
+    default: break;
+    }
+    return QWidget::eventFilter(watched, event);
 }
 
 }  // namespace ui

@@ -1,7 +1,18 @@
 #pragma once
-// The 3D view of the simulation. A plain QWidget facade: no Qt3D type crosses
-// this header, so the rest of the ui never depends on Qt3D (deprecated upstream
-// from Qt 6.8) and the renderer can be replaced behind it.
+// The 3D view of the simulation under a virtual operating microscope. A plain
+// QWidget facade: no Qt3D type crosses this header, so the rest of the ui never
+// depends on Qt3D (deprecated upstream from Qt 6.8) and the renderer can be
+// replaced behind it.
+//
+// Frame pacing: the widget redraws as fast as the screen allows and, once per
+// displayed frame, asks its SnapshotSource for the newest snapshot. It never
+// waits for the simulation; a frame counts as "new" for the fps report only if
+// it showed a snapshot id not shown before.
+#include "frame_stats.h"
+#include "instrument_command.h"
+#include "microscope_camera.h"
+#include "stereo_mode.h"
+
 #include <simcore/math/vec.h>
 #include <simcore/runtime/render_snapshot.h>
 
@@ -10,8 +21,12 @@
 #include <QWidget>
 
 #include <memory>
+#include <optional>
 
 namespace ui {
+
+class InstrumentInput;
+class SnapshotSource;
 
 class ViewportWidget : public QWidget {
     Q_OBJECT
@@ -19,30 +34,65 @@ public:
     explicit ViewportWidget(QWidget* parent = nullptr);
     ~ViewportWidget() override;
 
-    // Draws this snapshot from the next frame on. Positions are uploaded for every
-    // object; index buffers only when an object's topology revision changes.
+    // Draws this snapshot from the next frame on. Vessel and thread vertices are
+    // uploaded when they change; index buffers only when a topology revision
+    // changes; instruments move by their transforms (parts uploaded once).
     void showSnapshot(const simcore::RenderSnapshot& snapshot);
+    // Polled once per displayed frame (not owned; nullptr: only showSnapshot).
+    void setSnapshotSource(SnapshotSource* source);
+    const simcore::RenderSnapshot& shownSnapshot() const;
 
-    // Top-down microscope view framing everything shown so far.
+    // Microscope camera.
+    void setView(const MicroscopeView& view);
+    MicroscopeView view() const;
+    // The view resetView() returns to (e.g. a lesson's); unset: framing the vessels.
+    void setDefaultView(const std::optional<MicroscopeView>& view);
     void resetView();
+    void setMagnification(double m);  // clamped to ×5..×25
+    void orbit(double dAzimuth_deg, double dElevation_deg);
 
-    // Where a scene point (mm) lands in the rendered image, in pixels of the
-    // capture (origin top left). For tests and overlays.
-    QPointF projectToPixel(const simcore::Vec3& p) const;
+    // Stereo.
+    void setStereoMode(StereoMode mode);  // QuadBuffer falls back to Mono (see stereoFallback)
+    StereoMode stereoMode() const;        // the mode actually drawn
+    void setEyeSeparation(double mm);
+    void setConvergenceDistance(double mm);
+    StereoGeometry stereoGeometry() const;
+    // Whether the platform can create an OpenGL context with left/right buffers.
+    static bool stereoBuffersAvailable();
+
+    // Where a scene point (mm) lands in the rendered image of that eye, in pixels
+    // of the capture (origin top left). Side-by-side: in that eye's half.
+    QPointF projectToPixel(const simcore::Vec3& p, Eye eye = Eye::Centre) const;
 
     // Asks the renderer for the next frame; `captured` fires with it.
     void requestCapture();
 
+    InstrumentInput* instrumentInput() const;
+    FpsReport fpsReport() const;
+    double displayFps() const;
+    double snapshotFps() const;
+    void resetFrameStats();
+    // Qt3D nodes in the scene and the frame graph: stable while nothing is added.
+    int sceneNodeCount() const;
+
     static QColor colourFor(simcore::SurfaceTag tag);
     static QColor backgroundColour();
+    static QColor threadColour();
 
 signals:
     void captured(const QImage& image);
+    void frameDisplayed(bool newSnapshot);
+    void stereoFallback(const QString& message);
+    void helpToggled();
+    void viewChanged();
 
 protected:
     void resizeEvent(QResizeEvent* event) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
+    void updateCameras();
+    void onFrame();
     struct Impl;
     std::unique_ptr<Impl> d;
 };

@@ -2,6 +2,7 @@
 
 #include <simcore/tissue/vessel_builder.h>
 
+#include <cmath>
 #include <map>
 
 namespace simcore {
@@ -28,9 +29,99 @@ RenderObject renderObjectFor(const std::string& name, const MassSpringTemplate& 
     return o;
 }
 
+namespace {
+
+// A closed prism between two parallel polygons of equal corner count: a frustum
+// of the instrument (a shaft piece or a tapering jaw). Corners given at z0 and z1.
+struct Section {
+    double z;
+    double cx, cy;  // centre, mm
+    double hx, hy;  // half extents, mm
+};
+
+void addPrism(RenderPart& part, const Section& a, const Section& b, int corners)
+{
+    const auto base = std::uint32_t(part.positions.size() / 3);
+    for (const Section* s : {&a, &b}) {
+        for (int k = 0; k < corners; ++k) {
+            const double phi = 2.0 * M_PI * (k + 0.5) / corners;
+            part.positions.push_back(float(s->cx + s->hx * std::cos(phi)));
+            part.positions.push_back(float(s->cy + s->hy * std::sin(phi)));
+            part.positions.push_back(float(s->z));
+        }
+    }
+    const auto n = std::uint32_t(corners);
+    for (std::uint32_t k = 0; k < n; ++k) {
+        const std::uint32_t k1 = (k + 1) % n;
+        part.indices.insert(part.indices.end(), {base + k, base + k1, base + n + k1, base + k, base + n + k1, base + n + k});
+    }
+    for (std::uint32_t k = 1; k + 1 < n; ++k) {  // caps
+        part.indices.insert(part.indices.end(), {base, base + k + 1, base + k});
+        part.indices.insert(part.indices.end(), {base + n, base + n + k, base + n + k + 1});
+    }
+}
+
+struct InstrumentShape {
+    double jawLength_mm, jawWidthHinge_mm, jawWidthTip_mm, jawThickness_mm;
+    double shaftRadius_mm, shaftLength_mm;
+};
+
+}  // namespace
+
+std::vector<RenderPart> instrumentParts(RenderInstrument::Kind kind)
+{
+    // Jeweller's-type microforceps: fine 4 mm tips; a needle holder: shorter, broader jaws.
+    const InstrumentShape s = kind == RenderInstrument::Kind::Forceps
+                                  ? InstrumentShape{4.0, 0.35, 0.10, 0.12, 0.35, 40.0}
+                                  : InstrumentShape{2.5, 0.50, 0.25, 0.16, 0.45, 40.0};
+    std::vector<RenderPart> parts;
+    RenderPart shaft;
+    shaft.name = "shaft";
+    addPrism(shaft, {s.jawLength_mm, 0, 0, s.shaftRadius_mm * 0.6, s.shaftRadius_mm * 0.6},
+             {s.jawLength_mm + 2.0, 0, 0, s.shaftRadius_mm, s.shaftRadius_mm}, 8);
+    addPrism(shaft, {s.jawLength_mm + 2.0, 0, 0, s.shaftRadius_mm, s.shaftRadius_mm},
+             {s.jawLength_mm + s.shaftLength_mm, 0, 0, s.shaftRadius_mm, s.shaftRadius_mm}, 8);
+    parts.push_back(std::move(shaft));
+    for (double side : {+1.0, -1.0}) {
+        RenderPart jaw;
+        jaw.name = side > 0 ? "jaw_upper" : "jaw_lower";
+        jaw.role = RenderPart::Role::Jaw;
+        const double t = s.jawThickness_mm;
+        addPrism(jaw, {0.0, side * 0.5 * t * 0.5, 0, 0.5 * t * 0.5, 0.5 * s.jawWidthTip_mm},
+                 {s.jawLength_mm, side * 0.5 * t, 0, 0.5 * t, 0.5 * s.jawWidthHinge_mm}, 4);
+        jaw.hinge_mm = {0.0, 0.0, s.jawLength_mm};
+        jaw.hingeAxis = {0.0, -1.0, 0.0};  // a positive turn about it moves the tip towards +x
+        jaw.openingSign = side;
+        parts.push_back(std::move(jaw));
+    }
+    return parts;
+}
+
+std::vector<RenderInstrument> defaultInstruments()
+{
+    constexpr double lean = 50.0 * M_PI / 180.0;  // shaft from vertical, towards the hand
+    std::vector<RenderInstrument> out(2);
+    out[0].name = "forceps";
+    out[0].kind = RenderInstrument::Kind::Forceps;
+    out[0].pose.position_mm = {-2.0, -1.2, 1.5};
+    out[0].pose.orientation_wxyz = {std::cos(lean / 2), std::sin(lean / 2), 0.0, 0.0};  // +z leans to −y
+    out[0].jawOpening_rad = 0.25;
+    out[1].name = "needle_holder";
+    out[1].kind = RenderInstrument::Kind::NeedleHolder;
+    out[1].pose.position_mm = {1.0, 1.2, 1.5};
+    out[1].pose.orientation_wxyz = {std::cos(lean / 2), -std::sin(lean / 2), 0.0, 0.0};  // +z leans to +y
+    out[1].jawOpening_rad = 0.0;
+    for (RenderInstrument& i : out) {
+        i.parts = instrumentParts(i.kind);
+        i.colour = RenderColour{0.72f, 0.74f, 0.78f};  // brushed titanium
+    }
+    return out;
+}
+
 RenderSnapshot restSnapshot(const SceneDef& scene)
 {
     RenderSnapshot snap;
+    snap.id = 1;
     for (const VesselObjectDef& v : scene.vessels) {
         const BuiltVessel built = buildVessel(v.vessel);
         snap.objects.push_back(renderObjectFor(v.name, built.mesh, restState(built.mesh)));

@@ -1,0 +1,145 @@
+#include "stereo_frame_graph.h"
+
+#include <Qt3DRender/QCamera>
+#include <Qt3DRender/QCameraSelector>
+#include <Qt3DRender/QClearBuffers>
+#include <Qt3DRender/QFilterKey>
+#include <Qt3DRender/QLayer>
+#include <Qt3DRender/QLayerFilter>
+#include <Qt3DRender/QRenderCapture>
+#include <Qt3DRender/QRenderPassFilter>
+#include <Qt3DRender/QRenderSurfaceSelector>
+#include <Qt3DRender/QRenderTarget>
+#include <Qt3DRender/QRenderTargetOutput>
+#include <Qt3DRender/QRenderTargetSelector>
+#include <Qt3DRender/QTechniqueFilter>
+#include <Qt3DRender/QTexture>
+#include <Qt3DRender/QViewport>
+
+namespace ui::viewport {
+
+namespace {
+
+Qt3DRender::QFrameGraphNode* passFilter(const QString& pass, Qt3DRender::QFrameGraphNode* parent)
+{
+    auto* f = new Qt3DRender::QRenderPassFilter(parent);
+    auto* key = new Qt3DRender::QFilterKey(f);
+    key->setName(QStringLiteral("pass"));
+    key->setValue(pass);
+    f->addMatch(key);
+    return f;
+}
+
+// viewport rect -> [depth clear] -> camera -> pass filter
+void eyeBranch(Qt3DRender::QFrameGraphNode* parent, const QRectF& rect, Qt3DRender::QCamera* camera, const QString& pass,
+               bool clearDepth)
+{
+    auto* vp = new Qt3DRender::QViewport(parent);
+    vp->setNormalizedRect(rect);
+    Qt3DRender::QFrameGraphNode* at = vp;
+    if (clearDepth) {
+        auto* clear = new Qt3DRender::QClearBuffers(at);
+        clear->setBuffers(Qt3DRender::QClearBuffers::DepthBuffer);
+        at = clear;
+    }
+    auto* sel = new Qt3DRender::QCameraSelector(at);
+    sel->setCamera(camera);
+    passFilter(pass, sel);
+}
+
+}  // namespace
+
+StereoFrameGraph::StereoFrameGraph(QObject* surface, const EyeCameras& cameras, const QColor& clearColour,
+                                   Qt3DCore::QNode* sceneRoot)
+    : cameras_(cameras)
+{
+    auto* surfaceSel = new Qt3DRender::QRenderSurfaceSelector();
+    surfaceSel->setSurface(surface);
+    root_ = surfaceSel;
+    // Only our own technique (renderingStyle = forward) is drawn.
+    auto* techniques = new Qt3DRender::QTechniqueFilter(surfaceSel);
+    auto* forward = new Qt3DRender::QFilterKey(techniques);
+    forward->setName(QStringLiteral("renderingStyle"));
+    forward->setValue(QStringLiteral("forward"));
+    techniques->addMatch(forward);
+
+    // 1. Shadow map: depth from the light into a comparison texture.
+    shadowMap_ = new Qt3DRender::QTexture2D(sceneRoot);
+    shadowMap_->setSize(kShadowMapSize, kShadowMapSize);
+    shadowMap_->setFormat(Qt3DRender::QAbstractTexture::D24);
+    shadowMap_->setGenerateMipMaps(false);
+    shadowMap_->setMagnificationFilter(Qt3DRender::QAbstractTexture::Linear);
+    shadowMap_->setMinificationFilter(Qt3DRender::QAbstractTexture::Linear);
+    shadowMap_->wrapMode()->setX(Qt3DRender::QTextureWrapMode::ClampToEdge);
+    shadowMap_->wrapMode()->setY(Qt3DRender::QTextureWrapMode::ClampToEdge);
+    shadowMap_->setComparisonFunction(Qt3DRender::QAbstractTexture::CompareLessEqual);
+    shadowMap_->setComparisonMode(Qt3DRender::QAbstractTexture::CompareRefToTexture);
+    auto* target = new Qt3DRender::QRenderTarget(sceneRoot);
+    auto* depthOut = new Qt3DRender::QRenderTargetOutput(target);
+    depthOut->setAttachmentPoint(Qt3DRender::QRenderTargetOutput::Depth);
+    depthOut->setTexture(shadowMap_);
+    target->addOutput(depthOut);
+
+    auto* shadowSel = new Qt3DRender::QRenderTargetSelector(techniques);
+    shadowSel->setTarget(target);
+    auto* shadowVp = new Qt3DRender::QViewport(shadowSel);
+    shadowVp->setNormalizedRect(QRectF(0, 0, 1, 1));
+    auto* shadowClear = new Qt3DRender::QClearBuffers(shadowVp);
+    shadowClear->setBuffers(Qt3DRender::QClearBuffers::DepthBuffer);
+    auto* lightSel = new Qt3DRender::QCameraSelector(shadowClear);
+    lightSel->setCamera(cameras.light);
+    passFilter(QStringLiteral("shadow"), lightSel);
+
+    // 2. One clear of the window for all eyes.
+    auto* clearVp = new Qt3DRender::QViewport(techniques);
+    clearVp->setNormalizedRect(QRectF(0, 0, 1, 1));
+    auto* clear = new Qt3DRender::QClearBuffers(clearVp);
+    clear->setBuffers(Qt3DRender::QClearBuffers::ColorDepthBuffer);
+    clear->setClearColor(clearColour);
+    auto* clearCam = new Qt3DRender::QCameraSelector(clear);
+    clearCam->setCamera(cameras.centre);
+    passFilter(QStringLiteral("none"), clearCam);
+
+    // 3. Eye branches (replaced by setMode).
+    eyesSlot_ = new Qt3DRender::QFrameGraphNode(techniques);
+
+    // 4. The capture, after everything, on a branch that draws nothing.
+    capture_ = new Qt3DRender::QRenderCapture(techniques);
+    auto* captureVp = new Qt3DRender::QViewport(capture_);
+    captureVp->setNormalizedRect(QRectF(0, 0, 1, 1));
+    auto* captureCam = new Qt3DRender::QCameraSelector(captureVp);
+    captureCam->setCamera(cameras.centre);
+    passFilter(QStringLiteral("none"), captureCam);
+
+    setMode(StereoMode::Mono);
+}
+
+void StereoFrameGraph::setMode(StereoMode mode)
+{
+    delete eyes_;  // immediately: the whole old branch, so nothing accumulates
+    eyes_ = new Qt3DRender::QFrameGraphNode(eyesSlot_);
+    const QString colour = QStringLiteral("colour");
+    switch (mode) {
+    case StereoMode::Mono: eyeBranch(eyes_, QRectF(0, 0, 1, 1), cameras_.centre, colour, false); break;
+    case StereoMode::SideBySide:
+        eyeBranch(eyes_, QRectF(0, 0, 0.5, 1), cameras_.left, colour, false);
+        eyeBranch(eyes_, QRectF(0.5, 0, 0.5, 1), cameras_.right, colour, false);
+        break;
+    case StereoMode::CrossEyed:
+        eyeBranch(eyes_, QRectF(0, 0, 0.5, 1), cameras_.right, colour, false);
+        eyeBranch(eyes_, QRectF(0.5, 0, 0.5, 1), cameras_.left, colour, false);
+        break;
+    case StereoMode::Anaglyph:
+        eyeBranch(eyes_, QRectF(0, 0, 1, 1), cameras_.left, QStringLiteral("left"), false);
+        eyeBranch(eyes_, QRectF(0, 0, 1, 1), cameras_.right, QStringLiteral("right"), true);
+        break;
+    case StereoMode::QuadBuffer:
+        // Qt3D 6.4 has no frame-graph node that selects GL_BACK_LEFT / GL_BACK_RIGHT,
+        // so even a stereo context is drawn as mono; the widget says so.
+        eyeBranch(eyes_, QRectF(0, 0, 1, 1), cameras_.centre, colour, false);
+        break;
+    }
+    mode_ = mode;
+}
+
+}  // namespace ui::viewport
