@@ -9,3 +9,4 @@ microsim_add_test(tst_viewport_widget SOURCES tst_viewport_widget.cpp LIBS ui LA
 microsim_add_test(tst_translations SOURCES tst_translations.cpp LIBS ui LABEL ui GUI)
 microsim_attach_translations(tst_translations)
 microsim_add_test(tst_main_window SOURCES tst_main_window.cpp LIBS ui LABEL ui GUI)
+microsim_add_test(tst_viewport_stereo SOURCES tst_viewport_stereo.cpp LIBS ui LABEL ui GUI)

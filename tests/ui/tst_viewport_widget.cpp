@@ -1,5 +1,6 @@
 // Pixels read back from the Qt3D render of a vessel: the vessel is drawn where its
-// nodes project, in its colour, on the background colour elsewhere.
+// nodes project, in its colour; a pull moves it; instruments are drawn from their
+// rigid parts and cast shadows onto the background.
 #include <curriculum/scene_loader.h>
 #include <simcore/tissue/vessel_builder.h>
 #include <ui/viewport/viewport_widget.h>
@@ -11,6 +12,8 @@ class TstViewportWidget : public QObject {
     Q_OBJECT
 private slots:
     void vesselPixelsHaveVesselColour();
+    void pullChangesImage();
+    void instrumentsAndTheirShadows();
 };
 
 namespace {
@@ -18,14 +21,20 @@ QImage captureFrame(ui::ViewportWidget& w)
 {
     // Several frames may pass before uploaded buffers show; take the latest.
     QImage last;
-    for (int attempt = 0; attempt < 6; ++attempt) {
+    for (int attempt = 0; attempt < 4; ++attempt) {
         QSignalSpy spy(&w, &ui::ViewportWidget::captured);
         w.requestCapture();
         if (!spy.wait(10000)) continue;
         last = spy.takeFirst().at(0).value<QImage>();
-        QTest::qWait(50);
+        QTest::qWait(30);
     }
     return last;
+}
+
+void save(const QImage& img, const QString& name)
+{
+    if (qEnvironmentVariableIsSet("MICROSIM_TEST_OUTPUT"))
+        img.save(qEnvironmentVariable("MICROSIM_TEST_OUTPUT") + QLatin1Char('/') + name);
 }
 
 double hueDistance(const QColor& a, const QColor& b)
@@ -33,50 +42,145 @@ double hueDistance(const QColor& a, const QColor& b)
     const int dh = std::abs(a.hslHue() - b.hslHue());
     return std::min(dh, 360 - dh);
 }
+
+bool looksLikeVessel(const QColor& c)
+{
+    return hueDistance(c, ui::ViewportWidget::colourFor(simcore::SurfaceTag::Outer)) < 15 && c.red() > c.green() + 40;
+}
+
+struct Fixture {
+    curriculum::LoadedScene scene = curriculum::loadScene(QStringLiteral("vessel-handling"));
+    simcore::BuiltVessel built = simcore::buildVessel(scene.def.vessels.front().vessel);
+    simcore::RenderSnapshot snap = simcore::restSnapshot(scene.def);
+
+    // The node of the outer hull at this ring that is highest (faces the microscope).
+    int topNode(int ring) const
+    {
+        const auto& L = built.layout;
+        int top = -1;
+        double bestZ = -1e9;
+        for (int k = 0; k < L.nodesPerRing; ++k) {
+            const int i = L.node(0, ring, k);
+            if (built.mesh.restPositions[i].z() > bestZ) {
+                bestZ = built.mesh.restPositions[i].z();
+                top = i;
+            }
+        }
+        return top;
+    }
+};
 }  // namespace
 
 void TstViewportWidget::vesselPixelsHaveVesselColour()
 {
-    const curriculum::LoadedScene scene = curriculum::loadScene(QStringLiteral("vessel-handling"));
-    const simcore::RenderSnapshot snap = simcore::restSnapshot(scene.def);
-    const simcore::BuiltVessel built = simcore::buildVessel(scene.def.vessels.front().vessel);
-
+    Fixture f;
     ui::ViewportWidget w;
     w.resize(800, 600);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    w.showSnapshot(snap);
+    w.showSnapshot(f.snap);
     w.resetView();
     const QImage img = captureFrame(w);
     QVERIFY2(!img.isNull(), "no frame captured");
-    if (qEnvironmentVariableIsSet("MICROSIM_TEST_OUTPUT"))
-        img.save(qEnvironmentVariable("MICROSIM_TEST_OUTPUT") + QStringLiteral("/viewport_vessel.png"));
+    save(img, QStringLiteral("viewport_vessel.png"));
 
-    // The top of the outer hull, half-way along the vessel, faces the camera.
-    const auto& L = built.layout;
-    int top = -1;
-    double bestZ = -1e9;
-    for (int k = 0; k < L.nodesPerRing; ++k) {
-        const int i = L.node(0, L.rings / 2, k);
-        if (built.mesh.restPositions[i].z() > bestZ) {
-            bestZ = built.mesh.restPositions[i].z();
-            top = i;
-        }
-    }
-    const QPointF px = w.projectToPixel(built.mesh.restPositions[top]);
+    const int top = f.topNode(f.built.layout.rings / 2);
+    const QPointF px = w.projectToPixel(f.built.mesh.restPositions[top]);
     QVERIFY2(img.rect().contains(px.toPoint()), qPrintable(QStringLiteral("node projects outside: %1,%2").arg(px.x()).arg(px.y())));
     const QColor onVessel = img.pixelColor(px.toPoint());
-    const QColor vessel = ui::ViewportWidget::colourFor(simcore::SurfaceTag::Outer);
-    const QColor bg = ui::ViewportWidget::backgroundColour();
     // Lit shading changes brightness, not hue: the pixel has the vessel's hue,
     // far from the background's.
-    QVERIFY2(hueDistance(onVessel, vessel) < 15, qPrintable(onVessel.name()));
-    QVERIFY2(onVessel.red() > onVessel.green() + 40, qPrintable(onVessel.name()));
+    QVERIFY2(looksLikeVessel(onVessel), qPrintable(onVessel.name()));
 
-    // A point well beside the vessel (2 radii off its side) shows the background.
-    const simcore::Vec3 beside = built.mesh.restPositions[top] + simcore::Vec3(0, 1.5, -0.5);
+    // A point beside the vessel, on the lamp's side (no shadow there), shows the background mat.
+    const simcore::Vec3 beside = f.built.mesh.restPositions[top] + simcore::Vec3(0, -1.5, -0.5);
     const QColor off = img.pixelColor(w.projectToPixel(beside).toPoint());
-    QCOMPARE(off.rgb(), bg.rgb());
+    QVERIFY2(hueDistance(off, ui::ViewportWidget::backgroundColour()) < 12, qPrintable(off.name()));
+    QVERIFY2(off.blue() > off.red() + 30, qPrintable(off.name()));
+}
+
+void TstViewportWidget::pullChangesImage()
+{
+    Fixture f;
+    ui::ViewportWidget w;
+    w.resize(800, 600);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.showSnapshot(f.snap);
+    w.resetView();
+    const QImage before = captureFrame(w);
+
+    // Grasp the free end and pull it 1.2 mm sideways (+y), fading to zero 10 rings back.
+    const auto& L = f.built.layout;
+    simcore::RenderSnapshot pulled = f.snap;
+    pulled.id = f.snap.id + 1;
+    std::vector<float>& pos = pulled.objects.front().positions;
+    const int first = L.rings - 10;
+    for (int hull = 0; hull < 2; ++hull)
+        for (int ring = first; ring < L.rings; ++ring)
+            for (int k = 0; k < L.nodesPerRing; ++k)
+                pos[3 * std::size_t(L.node(hull, ring, k)) + 1] += 1.2f * float(ring - first + 1) / 10.f;
+    w.showSnapshot(pulled);
+    const QImage after = captureFrame(w);
+    save(after, QStringLiteral("viewport_pulled.png"));
+    QCOMPARE(after.size(), before.size());
+
+    int changed = 0;
+    for (int y = 0; y < after.height(); ++y)
+        for (int x = 0; x < after.width(); ++x)
+            if (QColor(after.pixel(x, y)).lightness() != QColor(before.pixel(x, y)).lightness()) ++changed;
+    QVERIFY2(changed > 2000, qPrintable(QString::number(changed)));
+
+    // The pulled end's top node is now drawn where it moved to, and where it was
+    // before there is no vessel any more.
+    const int end = f.topNode(L.rings - 3);  // pulled 0.96 mm, about twice the radius
+    const simcore::Vec3 moved(pos[3 * std::size_t(end)], pos[3 * std::size_t(end) + 1], pos[3 * std::size_t(end) + 2]);
+    const QColor now = after.pixelColor(w.projectToPixel(moved).toPoint());
+    QVERIFY2(looksLikeVessel(now), qPrintable(now.name()));
+    const QColor vacated = after.pixelColor(w.projectToPixel(f.built.mesh.restPositions[end]).toPoint());
+    const QColor was = before.pixelColor(w.projectToPixel(f.built.mesh.restPositions[end]).toPoint());
+    QVERIFY2(looksLikeVessel(was), qPrintable(was.name()));
+    QVERIFY2(!looksLikeVessel(vacated), qPrintable(vacated.name()));
+}
+
+void TstViewportWidget::instrumentsAndTheirShadows()
+{
+    Fixture f;
+    f.snap.instruments = simcore::defaultInstruments();
+    ui::ViewportWidget w;
+    w.resize(800, 600);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.showSnapshot(f.snap);
+    ui::MicroscopeView v = w.view();
+    v.magnification = 10;  // wide enough for the shafts and their shadows
+    v.focus_mm = QVector3D(-2, 0, 0.5);
+    w.setView(v);
+    const QImage img = captureFrame(w);
+    save(img, QStringLiteral("viewport_instruments.png"));
+
+    // A point on the forceps shaft, 8 mm up from the tip: instrument grey (unsaturated, bright).
+    const simcore::RenderInstrument& forceps = f.snap.instruments.front();
+    const auto& q = forceps.pose.orientation_wxyz;
+    const simcore::Quat rot(q[0], q[1], q[2], q[3]);
+    const simcore::Vec3 tip(forceps.pose.position_mm[0], forceps.pose.position_mm[1], forceps.pose.position_mm[2]);
+    const simcore::Vec3 onShaft = tip + rot * simcore::Vec3(0, 0, 8.0);
+    const QColor shaft = img.pixelColor(w.projectToPixel(onShaft).toPoint());
+    QVERIFY2(shaft.hslSaturation() < 60 && shaft.lightness() > 90, qPrintable(shaft.name()));
+
+    // Its shadow on the mat: follow the light from that point down to the mat.
+    const QVector3D l = ui::ViewportWidget::towardsLight();
+    const simcore::Vec3 towards(l.x(), l.y(), l.z());
+    const double t = (onShaft.z() - w.backgroundZ()) / towards.z();
+    const simcore::Vec3 shadowPoint = onShaft - t * towards;
+    const QPoint sp = w.projectToPixel(shadowPoint).toPoint();
+    QVERIFY2(img.rect().contains(sp), "shadow outside the image");
+    const QColor inShadow = img.pixelColor(sp);
+    // The same mat 1.5 mm further along +x, -y: away from the shadow (shafts lean along y).
+    const QColor lit = img.pixelColor(w.projectToPixel(shadowPoint + simcore::Vec3(-1.5, 0.0, 0.0)).toPoint());
+    QVERIFY2(hueDistance(lit, ui::ViewportWidget::backgroundColour()) < 12, qPrintable(lit.name()));
+    QVERIFY2(inShadow.lightness() < 0.8 * lit.lightness(),
+             qPrintable(QStringLiteral("shadow %1, lit %2").arg(inShadow.name(), lit.name())));
 }
 
 QTEST_MAIN(TstViewportWidget)

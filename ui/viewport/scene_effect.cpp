@@ -57,7 +57,7 @@ void main()
         s.z -= 0.0015;  // depth bias against self-shadowing acne
         lit = texture(shadowMap, s);
     }
-    lit = mix(0.35, 1.0, lit);  // shadows darken, they do not black out (ambient light)
+    lit = mix(0.45, 1.0, lit);  // shadows darken, they do not black out (ambient light)
     float diffuse = max(dot(n, lightDirection), 0.0);
     vec3 h = normalize(lightDirection + v);
     float specular = pow(max(dot(n, h), 0.0), 40.0) * 0.12;

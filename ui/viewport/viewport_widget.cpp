@@ -56,6 +56,7 @@ QColor toColour(const simcore::RenderColour& c) { return QColor::fromRgbF(c[0], 
 
 struct DrawnObject {
     std::uint64_t topologyRevision = ~std::uint64_t(0);
+    std::optional<simcore::RenderColour> colour;
     std::vector<std::unique_ptr<SurfaceMesh>> surfaces;
 };
 
@@ -211,12 +212,16 @@ QColor ViewportWidget::backgroundColour() { return QColor(38, 92, 102); }
 // Blue-black 10-0 nylon.
 QColor ViewportWidget::threadColour() { return QColor(25, 30, 60); }
 
+QVector3D ViewportWidget::towardsLight() { return kTowardsLight; }
+double ViewportWidget::backgroundZ() const { return double(d->backgroundTransform->translation().z()); }
+
 void ViewportWidget::showSnapshot(const simcore::RenderSnapshot& snapshot)
 {
     const bool firstContent = d->bounds.isEmpty();
     for (const simcore::RenderObject& o : snapshot.objects) {
         DrawnObject& drawn = d->objects[o.name];
-        if (drawn.topologyRevision != o.topologyRevision || drawn.surfaces.size() != o.surfaces.size()) {
+        if (drawn.topologyRevision != o.topologyRevision || drawn.surfaces.size() != o.surfaces.size() ||
+            drawn.colour != o.colour) {
             drawn.surfaces.clear();
             for (const simcore::RenderSurface& s : o.surfaces) {
                 auto mesh = std::make_unique<SurfaceMesh>(d->root, d->material(d->surfaceColour(s.tag, o.colour)));
@@ -224,6 +229,7 @@ void ViewportWidget::showSnapshot(const simcore::RenderSnapshot& snapshot)
                 drawn.surfaces.push_back(std::move(mesh));
             }
             drawn.topologyRevision = o.topologyRevision;
+            drawn.colour = o.colour;
         }
         for (auto& s : drawn.surfaces) s->setPositions(o.positions);
         if (firstContent)

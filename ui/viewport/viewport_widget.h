@@ -78,6 +78,10 @@ public:
     static QColor colourFor(simcore::SurfaceTag tag);
     static QColor backgroundColour();
     static QColor threadColour();
+    // Unit vector from the scene towards the lamp (shadows fall the other way).
+    static QVector3D towardsLight();
+    // Height of the background mat (mm): below the lowest vessel point.
+    double backgroundZ() const;
 
 signals:
     void captured(const QImage& image);
