@@ -1,15 +1,123 @@
 // microsim: the Qt Widgets shell. Wiring only: open the database, sign in, show
-// the main window.
+// the main window; or, with --scene, the login-free viewing mode (no database,
+// no dialog) for documentation, demonstrations and tests.
+#include <curriculum/load_error.h>
+#include <curriculum/scene_loader.h>
 #include <db/account_repository.h>
 #include <db/database.h>
+#include <simcore/definition_error.h>
+#include <ui/hud/hud_panel.h>
+#include <ui/hud/viewer_window.h>
 #include <ui/login_dialog.h>
 #include <ui/main_window.h>
 #include <ui/setup_dialog.h>
 #include <ui/translations.h>
+#include <ui/viewport/instrument_input.h>
+#include <ui/viewport/static_snapshot_source.h>
+#include <ui/viewport/viewport_widget.h>
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QMessageBox>
+#include <QRegularExpression>
+#include <QTimer>
+
+#include <cstdio>
+
+namespace {
+
+struct ViewingOptions {
+    QString scene;
+    ui::StereoMode stereo = ui::StereoMode::Mono;
+    QSize size{1280, 720};
+    QString screenshot;
+    int frames = 120;
+    bool fpsReport = false;
+    bool animate = false;
+    double eyeSeparation_mm = -1, convergence_mm = -1;
+};
+
+void printErr(const QString& s) { std::fprintf(stderr, "%s\n", qPrintable(s)); }
+
+// Renders the scene at rest with both instruments; after N displayed frames saves
+// the last one and/or prints the fps report, then quits.
+int runViewingMode(const ViewingOptions& o)
+{
+    simcore::RenderSnapshot snapshot;
+    try {
+        snapshot = simcore::restSnapshot(curriculum::loadScene(o.scene).def);
+    } catch (const curriculum::LoadError& e) {
+        printErr(QApplication::translate("main", "The scene cannot be loaded: %1").arg(e.message()));
+        return 1;
+    } catch (const simcore::DefinitionError& e) {
+        printErr(QApplication::translate("main", "The scene is invalid: %1").arg(QString::fromUtf8(e.what())));
+        return 1;
+    }
+    snapshot.instruments = simcore::defaultInstruments();
+    // The vessels' lowest point: the mat the viewport draws lies 1 mm below it.
+    double floor_z = 0.0;
+    for (const simcore::RenderObject& obj : snapshot.objects)
+        for (std::size_t i = 2; i < obj.positions.size(); i += 3) floor_z = std::min(floor_z, double(obj.positions[i]));
+    snapshot.threads.push_back(simcore::restingSuture(snapshot.instruments[1], floor_z - 1.0));
+
+    ui::StaticSnapshotSource source(std::move(snapshot));
+    source.setAnimated(o.animate);
+    ui::ViewerWindow window;
+    ui::ViewportWidget* viewport = window.viewport();
+    viewport->setFixedSize(o.size);
+    viewport->setSnapshotSource(&source);
+    QObject::connect(viewport->instrumentInput(), &ui::InstrumentInput::command, &source, &ui::StaticSnapshotSource::apply);
+    QObject::connect(viewport, &ui::ViewportWidget::stereoFallback, [](const QString& m) { printErr(m); });
+    if (o.eyeSeparation_mm >= 0) viewport->setEyeSeparation(o.eyeSeparation_mm);
+    if (o.convergence_mm > 0) viewport->setConvergenceDistance(o.convergence_mm);
+    viewport->setStereoMode(o.stereo);
+    window.hud()->setStereoMode(viewport->stereoMode());
+    window.show();
+
+    const bool batch = !o.screenshot.isEmpty() || o.fpsReport;
+    if (!batch) return QApplication::exec();
+
+    int shown = 0;
+    int rc = 0;
+    bool capturing = false;
+    QObject::connect(viewport, &ui::ViewportWidget::frameDisplayed, viewport, [&](bool) {
+        if (++shown == 10) viewport->resetFrameStats();  // leave out window setup and first uploads
+        if (shown < o.frames + 10 || capturing) return;
+        capturing = true;
+        const ui::FpsReport report = viewport->fpsReport();
+        if (o.fpsReport) {
+            QJsonObject j{{QStringLiteral("fps_mean"), report.fps_mean},
+                          {QStringLiteral("fps_p5"), report.fps_p5},
+                          {QStringLiteral("frames"), report.frames}};
+            std::fputs(QJsonDocument(j).toJson(QJsonDocument::Compact).constData(), stdout);
+            std::fputs("\n", stdout);
+            std::fflush(stdout);
+        }
+        if (o.screenshot.isEmpty()) {
+            QApplication::quit();
+            return;
+        }
+        QObject::connect(viewport, &ui::ViewportWidget::captured, viewport, [&](const QImage& image) {
+            if (!image.convertToFormat(QImage::Format_RGB888).save(o.screenshot, "PNG")) {
+                printErr(QApplication::translate("main", "Cannot write the screenshot %1").arg(o.screenshot));
+                rc = 1;
+            }
+            QApplication::quit();
+        });
+        viewport->requestCapture();
+    });
+    QTimer::singleShot(180000, [&] {
+        printErr(QApplication::translate("main", "No frames were rendered within 3 minutes."));
+        rc = 1;
+        QApplication::quit();
+    });
+    QApplication::exec();
+    return rc;
+}
+
+}  // namespace
 
 int main(int argc, char** argv)
 {
@@ -26,10 +134,58 @@ int main(int argc, char** argv)
                                       QStringLiteral("PATH"));
     const QCommandLineOption langOption(QStringLiteral("lang"), QStringLiteral("User interface language (en, de, es)."),
                                         QStringLiteral("LANG"));
-    parser.addOption(dbOption);
-    parser.addOption(langOption);
+    const QCommandLineOption sceneOption(QStringLiteral("scene"),
+                                         QStringLiteral("Login-free viewing mode: show this scene (no database, no dialog)."),
+                                         QStringLiteral("NAME"));
+    const QCommandLineOption autopilotOption(QStringLiteral("autopilot"), QStringLiteral("Drive the instruments by this autopilot."),
+                                             QStringLiteral("NAME"));
+    const QCommandLineOption stereoOption(QStringLiteral("stereo"),
+                                          QStringLiteral("mono, side-by-side, cross-eyed, anaglyph or quad-buffer."),
+                                          QStringLiteral("MODE"), QStringLiteral("mono"));
+    const QCommandLineOption sizeOption(QStringLiteral("size"), QStringLiteral("Viewport size in pixels (default 1280x720)."),
+                                        QStringLiteral("WxH"), QStringLiteral("1280x720"));
+    const QCommandLineOption screenshotOption(QStringLiteral("screenshot"), QStringLiteral("Save the last frame as PNG."),
+                                              QStringLiteral("FILE"));
+    const QCommandLineOption framesOption(QStringLiteral("frames"), QStringLiteral("Frames to render before the screenshot/report."),
+                                          QStringLiteral("N"), QStringLiteral("120"));
+    const QCommandLineOption fpsOption(QStringLiteral("fps-report"),
+                                       QStringLiteral("Print only a JSON document {fps_mean, fps_p5, frames} on stdout."));
+    const QCommandLineOption animateOption(QStringLiteral("animate"),
+                                           QStringLiteral("Measurement load: ripple the vessels and move the instruments every frame (no physics)."));
+    const QCommandLineOption eyeOption(QStringLiteral("eye-separation"), QStringLiteral("Stereo base in mm (default 24)."),
+                                       QStringLiteral("MM"));
+    const QCommandLineOption convOption(QStringLiteral("convergence"), QStringLiteral("Convergence distance in mm (default 200)."),
+                                        QStringLiteral("MM"));
+    for (const auto* opt : {&dbOption, &langOption, &sceneOption, &autopilotOption, &stereoOption, &sizeOption,
+                            &screenshotOption, &framesOption, &fpsOption, &animateOption, &eyeOption, &convOption})
+        parser.addOption(*opt);
     parser.process(app);
     ui::installTranslations(app, parser.value(langOption));
+
+    if (parser.isSet(sceneOption)) {
+        if (parser.isSet(autopilotOption)) {
+            printErr(QApplication::translate("main", "--autopilot is not available yet: this build has no simulation runtime."));
+            return 3;
+        }
+        ViewingOptions o;
+        o.scene = parser.value(sceneOption);
+        const auto mode = ui::stereoModeFromName(parser.value(stereoOption));
+        const QRegularExpressionMatch size = QRegularExpression(QStringLiteral("^(\\d+)x(\\d+)$")).match(parser.value(sizeOption));
+        bool framesOk = false;
+        o.frames = parser.value(framesOption).toInt(&framesOk);
+        if (!mode || !size.hasMatch() || !framesOk || o.frames < 1) {
+            printErr(QApplication::translate("main", "Invalid --stereo, --size or --frames value."));
+            return 2;
+        }
+        o.stereo = *mode;
+        o.size = QSize(size.captured(1).toInt(), size.captured(2).toInt());
+        o.screenshot = parser.value(screenshotOption);
+        o.fpsReport = parser.isSet(fpsOption);
+        o.animate = parser.isSet(animateOption);
+        if (parser.isSet(eyeOption)) o.eyeSeparation_mm = parser.value(eyeOption).toDouble();
+        if (parser.isSet(convOption)) o.convergence_mm = parser.value(convOption).toDouble();
+        return runViewingMode(o);
+    }
 
     const QString path = parser.isSet(dbOption) ? parser.value(dbOption) : db::Database::defaultPath();
     std::unique_ptr<db::Database> database;

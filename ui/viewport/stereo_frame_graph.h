@@ -39,7 +39,7 @@ public:
     void setMode(StereoMode mode);
     StereoMode mode() const { return mode_; }
 
-    static constexpr int kShadowMapSize = 2048;
+    static constexpr int kShadowMapSize = 1024;
 
 private:
     Qt3DRender::QFrameGraphNode* root_;

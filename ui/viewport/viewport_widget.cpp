@@ -218,6 +218,7 @@ double ViewportWidget::backgroundZ() const { return double(d->backgroundTransfor
 void ViewportWidget::showSnapshot(const simcore::RenderSnapshot& snapshot)
 {
     const bool firstContent = d->bounds.isEmpty();
+    double lowest = 0.0;  // of the vessels: the mat lies below it
     for (const simcore::RenderObject& o : snapshot.objects) {
         DrawnObject& drawn = d->objects[o.name];
         if (drawn.topologyRevision != o.topologyRevision || drawn.surfaces.size() != o.surfaces.size() ||
@@ -233,8 +234,10 @@ void ViewportWidget::showSnapshot(const simcore::RenderSnapshot& snapshot)
         }
         for (auto& s : drawn.surfaces) s->setPositions(o.positions);
         if (firstContent)
-            for (std::size_t i = 0; i + 2 < o.positions.size(); i += 3)
+            for (std::size_t i = 0; i + 2 < o.positions.size(); i += 3) {
                 d->bounds.extend(Eigen::Vector3d(o.positions[i], o.positions[i + 1], o.positions[i + 2]));
+                lowest = std::min(lowest, double(o.positions[i + 2]));
+            }
     }
     for (auto it = d->objects.begin(); it != d->objects.end();) {
         const bool present = std::any_of(snapshot.objects.begin(), snapshot.objects.end(),
@@ -319,10 +322,13 @@ void ViewportWidget::showSnapshot(const simcore::RenderSnapshot& snapshot)
         it = present ? std::next(it) : d->instruments.erase(it);
     }
 
+    if (firstContent)  // the default view frames the instruments' tips too
+        for (const simcore::RenderInstrument& in : snapshot.instruments)
+            d->bounds.extend(Eigen::Vector3d(in.pose.position_mm[0], in.pose.position_mm[1], in.pose.position_mm[2]));
     if (&snapshot != &d->shown) d->shown = snapshot;
     if (snapshot.id != d->lastCountedId || firstContent) d->pendingFresh = true;
     if (firstContent && !d->bounds.isEmpty()) {
-        d->backgroundTransform->setTranslation(QVector3D(0, 0, float(d->bounds.min().z()) - kBackgroundDepth_mm));
+        d->backgroundTransform->setTranslation(QVector3D(0, 0, float(lowest) - kBackgroundDepth_mm));
         resetView();
     }
 }

@@ -118,6 +118,36 @@ std::vector<RenderInstrument> defaultInstruments()
     return out;
 }
 
+RenderThread restingSuture(const RenderInstrument& holder, double floor_z, double length_mm)
+{
+    RenderThread t;
+    t.name = "suture";
+    RenderNeedle n;
+    const Vec3 tip(holder.pose.position_mm[0], holder.pose.position_mm[1], holder.pose.position_mm[2]);
+    const double half = 0.5 * n.arc_rad;
+    const Vec3 centre = tip - n.curveRadius_mm * Vec3(std::cos(half), std::sin(half), 0.0);
+    n.pose.position_mm = {centre.x(), centre.y(), centre.z()};
+    const Vec3 swage = centre + Vec3(n.curveRadius_mm, 0.0, 0.0);
+    t.needle = n;
+    // The thread leaves the swage along the needle's tangent (−y there), sags
+    // onto the mat within its first third and lies there in a gentle curve.
+    constexpr int kNodes = 60;
+    const double step = length_mm / kNodes;
+    const double rest_z = floor_z + t.radius_mm;
+    Vec3 p = swage;
+    for (int i = 0; i <= kNodes; ++i) {
+        const double s = double(i) / kNodes;
+        const double sag = std::max(0.0, 1.0 - s / 0.33);
+        p.z() = rest_z + (swage.z() - rest_z) * sag * sag;
+        t.points.push_back(float(p.x()));
+        t.points.push_back(float(p.y()));
+        t.points.push_back(float(p.z()));
+        const double heading = -M_PI / 2 + 1.6 * s;  // turns from −y towards +x
+        p += step * Vec3(std::cos(heading), std::sin(heading), 0.0);
+    }
+    return t;
+}
+
 RenderSnapshot restSnapshot(const SceneDef& scene)
 {
     RenderSnapshot snap;

@@ -101,6 +101,11 @@ std::vector<RenderPart> instrumentParts(RenderInstrument::Kind kind);
 // shafts leaning outwards towards the surgeon's hands. Their ids: 0 and 1.
 std::vector<RenderInstrument> defaultInstruments();
 
+// A suture at rest for a scene without a simulation: the needle held at its
+// middle in the jaws of `holder`, the thread trailing from the swage down onto a
+// mat at height floor_z (mm), `length_mm` long.
+RenderThread restingSuture(const RenderInstrument& holder, double floor_z, double length_mm = 12.0);
+
 // The scene as built, at rest: what the viewport shows before a simulation runs.
 // Carries vessels only; add defaultInstruments() for a scene with hands.
 RenderSnapshot restSnapshot(const SceneDef& scene);
