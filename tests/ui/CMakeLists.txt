@@ -10,3 +10,5 @@ microsim_add_test(tst_translations SOURCES tst_translations.cpp LIBS ui LABEL ui
 microsim_attach_translations(tst_translations)
 microsim_add_test(tst_main_window SOURCES tst_main_window.cpp LIBS ui LABEL ui GUI)
 microsim_add_test(tst_viewport_stereo SOURCES tst_viewport_stereo.cpp LIBS ui LABEL ui GUI)
+microsim_add_test(tst_viewport_frames SOURCES tst_viewport_frames.cpp LIBS ui LABEL ui GUI)
+microsim_add_test(tst_hud_panel SOURCES tst_hud_panel.cpp LIBS ui LABEL ui GUI)
