@@ -13,6 +13,215 @@
         <translation>Die Datenbank kann nicht geöffnet werden:
 %1</translation>
     </message>
+    <message>
+        <source>The scene cannot be loaded: %1</source>
+        <translation>Die Szene kann nicht geladen werden: %1</translation>
+    </message>
+    <message>
+        <source>The scene is invalid: %1</source>
+        <translation>Die Szene ist ungültig: %1</translation>
+    </message>
+    <message>
+        <source>Cannot write the screenshot %1</source>
+        <translation>Das Bildschirmfoto %1 kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <source>No frames were rendered within 3 minutes.</source>
+        <translation>Innerhalb von 3 Minuten wurde kein Bild gezeichnet.</translation>
+    </message>
+    <message>
+        <source>--autopilot is not available yet: this build has no simulation runtime.</source>
+        <translation>--autopilot ist noch nicht verfügbar: diese Version enthält keine Simulationslaufzeit.</translation>
+    </message>
+    <message>
+        <source>Invalid --stereo, --size or --frames value.</source>
+        <translation>Ungültiger Wert für --stereo, --size oder --frames.</translation>
+    </message>
+</context>
+<context>
+    <name>ui::HelpPanel</name>
+    <message>
+        <source>&lt;b&gt;Controls&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Steuerung&lt;/b&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>ui::HudPanel</name>
+    <message>
+        <source>Mono</source>
+        <translation>Mono</translation>
+    </message>
+    <message>
+        <source>Side by side</source>
+        <translation>Nebeneinander</translation>
+    </message>
+    <message>
+        <source>Cross-eyed</source>
+        <translation>Kreuzblick</translation>
+    </message>
+    <message>
+        <source>Anaglyph red/cyan</source>
+        <translation>Anaglyphe rot/cyan</translation>
+    </message>
+    <message>
+        <source>Quad-buffer</source>
+        <translation>Quad-Buffer</translation>
+    </message>
+    <message>
+        <source>Stereo:</source>
+        <translation>Stereo:</translation>
+    </message>
+    <message>
+        <source>Free practice</source>
+        <translation>Freies Üben</translation>
+    </message>
+    <message>
+        <source>Step: %1</source>
+        <translation>Schritt: %1</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>No metrics yet</source>
+        <translation>Noch keine Messwerte</translation>
+    </message>
+    <message>
+        <source>Display: %1 fps (%2 new frames/s)</source>
+        <translation>Anzeige: %1 Bilder/s (%2 neue Bilder/s)</translation>
+    </message>
+    <message>
+        <source>Simulation: %1 steps/s, lag %2 ms</source>
+        <translation>Simulation: %1 Schritte/s, Verzögerung %2 ms</translation>
+    </message>
+    <message>
+        <source>Simulation: not running</source>
+        <translation>Simulation: läuft nicht</translation>
+    </message>
+    <message>
+        <source>Forceps</source>
+        <translation>Pinzette</translation>
+    </message>
+    <message>
+        <source>Needle holder</source>
+        <translation>Nadelhalter</translation>
+    </message>
+    <message>
+        <source>mouse and keyboard</source>
+        <translation>Maus und Tastatur</translation>
+    </message>
+    <message>
+        <source>tracking</source>
+        <translation>wird verfolgt</translation>
+    </message>
+    <message>
+        <source>signal lost</source>
+        <translation>Signal verloren</translation>
+    </message>
+    <message>
+        <source>not connected</source>
+        <translation>nicht verbunden</translation>
+    </message>
+</context>
+<context>
+    <name>ui::InstrumentInput</name>
+    <message>
+        <source>1 / 2 / Tab</source>
+        <translation>1 / 2 / Tab</translation>
+    </message>
+    <message>
+        <source>Select forceps / needle holder / the other instrument</source>
+        <translation>Pinzette / Nadelhalter / das andere Instrument wählen</translation>
+    </message>
+    <message>
+        <source>Arrow keys</source>
+        <translation>Pfeiltasten</translation>
+    </message>
+    <message>
+        <source>Move the instrument in the view plane (Shift: fine)</source>
+        <translation>Instrument in der Bildebene bewegen (Umschalt: fein)</translation>
+    </message>
+    <message>
+        <source>Page Up / Page Down</source>
+        <translation>Bild auf / Bild ab</translation>
+    </message>
+    <message>
+        <source>Move the instrument towards / away from the microscope</source>
+        <translation>Instrument zum Mikroskop hin / davon weg bewegen</translation>
+    </message>
+    <message>
+        <source>Left drag</source>
+        <translation>Ziehen mit links</translation>
+    </message>
+    <message>
+        <source>Move the instrument in the view plane</source>
+        <translation>Instrument in der Bildebene bewegen</translation>
+    </message>
+    <message>
+        <source>Ctrl + left drag</source>
+        <translation>Strg + Ziehen mit links</translation>
+    </message>
+    <message>
+        <source>Move the instrument in depth</source>
+        <translation>Instrument in der Tiefe bewegen</translation>
+    </message>
+    <message>
+        <source>Q / E, W / S, A / D</source>
+        <translation>Q / E, W / S, A / D</translation>
+    </message>
+    <message>
+        <source>Rotate the instrument about the view axis, the image x axis, the image y axis</source>
+        <translation>Instrument um die Blickachse, die x-Achse des Bildes, die y-Achse des Bildes drehen</translation>
+    </message>
+    <message>
+        <source>O / C</source>
+        <translation>O / C</translation>
+    </message>
+    <message>
+        <source>Open / close the jaws</source>
+        <translation>Branchen öffnen / schließen</translation>
+    </message>
+    <message>
+        <source>Right drag</source>
+        <translation>Ziehen mit rechts</translation>
+    </message>
+    <message>
+        <source>Orbit the microscope about the focus</source>
+        <translation>Mikroskop um den Fokuspunkt schwenken</translation>
+    </message>
+    <message>
+        <source>Middle drag</source>
+        <translation>Ziehen mit der mittleren Taste</translation>
+    </message>
+    <message>
+        <source>Move the focus point</source>
+        <translation>Fokuspunkt verschieben</translation>
+    </message>
+    <message>
+        <source>Mouse wheel, + / -</source>
+        <translation>Mausrad, + / -</translation>
+    </message>
+    <message>
+        <source>Magnification ×5 to ×25</source>
+        <translation>Vergrößerung ×5 bis ×25</translation>
+    </message>
+    <message>
+        <source>R</source>
+        <translation>R</translation>
+    </message>
+    <message>
+        <source>Reset the view</source>
+        <translation>Ansicht zurücksetzen</translation>
+    </message>
+    <message>
+        <source>F1 / H</source>
+        <translation>F1 / H</translation>
+    </message>
+    <message>
+        <source>Show or hide this help</source>
+        <translation>Diese Hilfe ein- oder ausblenden</translation>
+    </message>
 </context>
 <context>
     <name>ui::LoginDialog</name>
@@ -102,7 +311,7 @@ Ein Simulator für das Training mikrovaskulärer Anastomosen.</translation>
         <translation>Diese Lektion kann nicht geöffnet werden: %1</translation>
     </message>
     <message>
-        <source>This lesson's scene is invalid: %1</source>
+        <source>This lesson&apos;s scene is invalid: %1</source>
         <translation>Die Szene dieser Lektion ist ungültig: %1</translation>
     </message>
 </context>
@@ -147,7 +356,9 @@ Ein Simulator für das Training mikrovaskulärer Anastomosen.</translation>
     <message numerus="yes">
         <source>The password needs at least %n characters.</source>
         <translation>
-            <numerusform>Das Passwort muss mindestens %n Zeichen haben.</numerusform><numerusform>Das Passwort muss mindestens %n Zeichen haben.</numerusform></translation>
+            <numerusform>Das Passwort muss mindestens %n Zeichen haben.</numerusform>
+            <numerusform>Das Passwort muss mindestens %n Zeichen haben.</numerusform>
+        </translation>
     </message>
     <message>
         <source>The two passwords differ.</source>
@@ -156,6 +367,24 @@ Ein Simulator für das Training mikrovaskulärer Anastomosen.</translation>
     <message>
         <source>The account could not be created: %1</source>
         <translation>Das Konto konnte nicht angelegt werden: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ui::ViewerWindow</name>
+    <message>
+        <source>MicroSim viewer</source>
+        <translation>MicroSim-Betrachter</translation>
+    </message>
+</context>
+<context>
+    <name>ui::ViewportWidget</name>
+    <message>
+        <source>Quad-buffer stereo is not supported by this renderer; showing mono.</source>
+        <translation>Quad-Buffer-Stereo wird von diesem Renderer nicht unterstützt; Anzeige in Mono.</translation>
+    </message>
+    <message>
+        <source>This display offers no stereo buffers; showing mono.</source>
+        <translation>Diese Anzeige bietet keine Stereo-Puffer; Anzeige in Mono.</translation>
     </message>
 </context>
 </TS>

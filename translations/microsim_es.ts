@@ -13,6 +13,215 @@
         <translation>No se puede abrir la base de datos:
 %1</translation>
     </message>
+    <message>
+        <source>The scene cannot be loaded: %1</source>
+        <translation>No se puede cargar la escena: %1</translation>
+    </message>
+    <message>
+        <source>The scene is invalid: %1</source>
+        <translation>La escena no es válida: %1</translation>
+    </message>
+    <message>
+        <source>Cannot write the screenshot %1</source>
+        <translation>No se puede escribir la captura %1</translation>
+    </message>
+    <message>
+        <source>No frames were rendered within 3 minutes.</source>
+        <translation>No se dibujó ningún fotograma en 3 minutos.</translation>
+    </message>
+    <message>
+        <source>--autopilot is not available yet: this build has no simulation runtime.</source>
+        <translation>--autopilot aún no está disponible: esta versión no incluye el motor de simulación.</translation>
+    </message>
+    <message>
+        <source>Invalid --stereo, --size or --frames value.</source>
+        <translation>Valor no válido para --stereo, --size o --frames.</translation>
+    </message>
+</context>
+<context>
+    <name>ui::HelpPanel</name>
+    <message>
+        <source>&lt;b&gt;Controls&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Controles&lt;/b&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>ui::HudPanel</name>
+    <message>
+        <source>Mono</source>
+        <translation>Mono</translation>
+    </message>
+    <message>
+        <source>Side by side</source>
+        <translation>Lado a lado</translation>
+    </message>
+    <message>
+        <source>Cross-eyed</source>
+        <translation>Visión cruzada</translation>
+    </message>
+    <message>
+        <source>Anaglyph red/cyan</source>
+        <translation>Anaglifo rojo/cian</translation>
+    </message>
+    <message>
+        <source>Quad-buffer</source>
+        <translation>Cuádruple búfer</translation>
+    </message>
+    <message>
+        <source>Stereo:</source>
+        <translation>Estéreo:</translation>
+    </message>
+    <message>
+        <source>Free practice</source>
+        <translation>Práctica libre</translation>
+    </message>
+    <message>
+        <source>Step: %1</source>
+        <translation>Paso: %1</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>No metrics yet</source>
+        <translation>Aún no hay métricas</translation>
+    </message>
+    <message>
+        <source>Display: %1 fps (%2 new frames/s)</source>
+        <translation>Pantalla: %1 fps (%2 fotogramas nuevos/s)</translation>
+    </message>
+    <message>
+        <source>Simulation: %1 steps/s, lag %2 ms</source>
+        <translation>Simulación: %1 pasos/s, retardo %2 ms</translation>
+    </message>
+    <message>
+        <source>Simulation: not running</source>
+        <translation>Simulación: detenida</translation>
+    </message>
+    <message>
+        <source>Forceps</source>
+        <translation>Pinza</translation>
+    </message>
+    <message>
+        <source>Needle holder</source>
+        <translation>Portaagujas</translation>
+    </message>
+    <message>
+        <source>mouse and keyboard</source>
+        <translation>ratón y teclado</translation>
+    </message>
+    <message>
+        <source>tracking</source>
+        <translation>con seguimiento</translation>
+    </message>
+    <message>
+        <source>signal lost</source>
+        <translation>señal perdida</translation>
+    </message>
+    <message>
+        <source>not connected</source>
+        <translation>no conectado</translation>
+    </message>
+</context>
+<context>
+    <name>ui::InstrumentInput</name>
+    <message>
+        <source>1 / 2 / Tab</source>
+        <translation>1 / 2 / Tab</translation>
+    </message>
+    <message>
+        <source>Select forceps / needle holder / the other instrument</source>
+        <translation>Elegir pinza / portaagujas / el otro instrumento</translation>
+    </message>
+    <message>
+        <source>Arrow keys</source>
+        <translation>Teclas de flecha</translation>
+    </message>
+    <message>
+        <source>Move the instrument in the view plane (Shift: fine)</source>
+        <translation>Mover el instrumento en el plano de la imagen (Mayús: fino)</translation>
+    </message>
+    <message>
+        <source>Page Up / Page Down</source>
+        <translation>Re Pág / Av Pág</translation>
+    </message>
+    <message>
+        <source>Move the instrument towards / away from the microscope</source>
+        <translation>Acercar / alejar el instrumento del microscopio</translation>
+    </message>
+    <message>
+        <source>Left drag</source>
+        <translation>Arrastrar con el botón izquierdo</translation>
+    </message>
+    <message>
+        <source>Move the instrument in the view plane</source>
+        <translation>Mover el instrumento en el plano de la imagen</translation>
+    </message>
+    <message>
+        <source>Ctrl + left drag</source>
+        <translation>Ctrl + arrastrar con el botón izquierdo</translation>
+    </message>
+    <message>
+        <source>Move the instrument in depth</source>
+        <translation>Mover el instrumento en profundidad</translation>
+    </message>
+    <message>
+        <source>Q / E, W / S, A / D</source>
+        <translation>Q / E, W / S, A / D</translation>
+    </message>
+    <message>
+        <source>Rotate the instrument about the view axis, the image x axis, the image y axis</source>
+        <translation>Girar el instrumento alrededor del eje de visión, del eje x de la imagen, del eje y de la imagen</translation>
+    </message>
+    <message>
+        <source>O / C</source>
+        <translation>O / C</translation>
+    </message>
+    <message>
+        <source>Open / close the jaws</source>
+        <translation>Abrir / cerrar las mordazas</translation>
+    </message>
+    <message>
+        <source>Right drag</source>
+        <translation>Arrastrar con el botón derecho</translation>
+    </message>
+    <message>
+        <source>Orbit the microscope about the focus</source>
+        <translation>Orbitar el microscopio alrededor del foco</translation>
+    </message>
+    <message>
+        <source>Middle drag</source>
+        <translation>Arrastrar con el botón central</translation>
+    </message>
+    <message>
+        <source>Move the focus point</source>
+        <translation>Mover el punto de enfoque</translation>
+    </message>
+    <message>
+        <source>Mouse wheel, + / -</source>
+        <translation>Rueda del ratón, + / -</translation>
+    </message>
+    <message>
+        <source>Magnification ×5 to ×25</source>
+        <translation>Aumento de ×5 a ×25</translation>
+    </message>
+    <message>
+        <source>R</source>
+        <translation>R</translation>
+    </message>
+    <message>
+        <source>Reset the view</source>
+        <translation>Restablecer la vista</translation>
+    </message>
+    <message>
+        <source>F1 / H</source>
+        <translation>F1 / H</translation>
+    </message>
+    <message>
+        <source>Show or hide this help</source>
+        <translation>Mostrar u ocultar esta ayuda</translation>
+    </message>
 </context>
 <context>
     <name>ui::LoginDialog</name>
@@ -102,7 +311,7 @@ Un simulador para el entrenamiento en anastomosis microvascular.</translation>
         <translation>No se puede abrir esta lección: %1</translation>
     </message>
     <message>
-        <source>This lesson's scene is invalid: %1</source>
+        <source>This lesson&apos;s scene is invalid: %1</source>
         <translation>La escena de esta lección no es válida: %1</translation>
     </message>
 </context>
@@ -147,7 +356,9 @@ Un simulador para el entrenamiento en anastomosis microvascular.</translation>
     <message numerus="yes">
         <source>The password needs at least %n characters.</source>
         <translation>
-            <numerusform>La contraseña necesita al menos %n carácter.</numerusform><numerusform>La contraseña necesita al menos %n caracteres.</numerusform></translation>
+            <numerusform>La contraseña necesita al menos %n carácter.</numerusform>
+            <numerusform>La contraseña necesita al menos %n caracteres.</numerusform>
+        </translation>
     </message>
     <message>
         <source>The two passwords differ.</source>
@@ -156,6 +367,24 @@ Un simulador para el entrenamiento en anastomosis microvascular.</translation>
     <message>
         <source>The account could not be created: %1</source>
         <translation>No se pudo crear la cuenta: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ui::ViewerWindow</name>
+    <message>
+        <source>MicroSim viewer</source>
+        <translation>Visor de MicroSim</translation>
+    </message>
+</context>
+<context>
+    <name>ui::ViewportWidget</name>
+    <message>
+        <source>Quad-buffer stereo is not supported by this renderer; showing mono.</source>
+        <translation>Este renderizador no admite estéreo de cuádruple búfer; se muestra en mono.</translation>
+    </message>
+    <message>
+        <source>This display offers no stereo buffers; showing mono.</source>
+        <translation>Esta pantalla no ofrece búferes estéreo; se muestra en mono.</translation>
     </message>
 </context>
 </TS>
