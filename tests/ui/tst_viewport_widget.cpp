@@ -14,6 +14,7 @@ private slots:
     void vesselPixelsHaveVesselColour();
     void pullChangesImage();
     void instrumentsAndTheirShadows();
+    void cutEndShowsWallThickness();
 };
 
 namespace {
@@ -181,6 +182,43 @@ void TstViewportWidget::instrumentsAndTheirShadows()
     QVERIFY2(hueDistance(lit, ui::ViewportWidget::backgroundColour()) < 12, qPrintable(lit.name()));
     QVERIFY2(inShadow.lightness() < 0.8 * lit.lightness(),
              qPrintable(QStringLiteral("shadow %1, lit %2").arg(inShadow.name(), lit.name())));
+}
+
+void TstViewportWidget::cutEndShowsWallThickness()
+{
+    Fixture f;
+    ui::ViewportWidget w;
+    w.resize(800, 600);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.showSnapshot(f.snap);
+    // Orbit round to look at the cut end (x = 0) obliquely from +x.
+    ui::MicroscopeView v;
+    v.focus_mm = QVector3D(0, 0, 0);
+    v.magnification = 25;
+    v.azimuth_deg = 90;
+    v.elevation_deg = 35;
+    w.setView(v);
+    const QImage img = captureFrame(w);
+    save(img, QStringLiteral("viewport_cut_end.png"));
+
+    const simcore::VesselDef& def = f.scene.def.vessels.front().vessel;
+    const double end = def.origin.x() + def.length_mm;
+    const double midWall = def.outerRadius_mm - 0.5 * def.wallThickness_mm;
+    // The cut face half-way through the wall, on its upper rim and on its sides.
+    for (const simcore::Vec3& p : {simcore::Vec3(end, 0, midWall), simcore::Vec3(end, midWall, 0), simcore::Vec3(end, -midWall, 0)}) {
+        const QColor c = img.pixelColor(w.projectToPixel(p).toPoint());
+        // Pale media: green high relative to red, unlike the adventitia (92/205).
+        QVERIFY2(c.green() > 0.6 * c.red() && c.red() > 80, qPrintable(c.name()));
+    }
+    // Inside the ring: the lumen, dark red, and darker than the cut face.
+    const QColor lumen = img.pixelColor(w.projectToPixel(simcore::Vec3(end, 0, 0)).toPoint());
+    const QColor cut = img.pixelColor(w.projectToPixel(simcore::Vec3(end, 0, midWall)).toPoint());
+    QVERIFY2(lumen.red() > lumen.green() + 30 && lumen.lightness() < cut.lightness() - 15,
+             qPrintable(QStringLiteral("lumen %1 cut %2").arg(lumen.name(), cut.name())));
+    // And the outer wall a millimetre back is the adventitia colour.
+    const QColor outer = img.pixelColor(w.projectToPixel(simcore::Vec3(end - 1.0, 0, def.outerRadius_mm)).toPoint());
+    QVERIFY2(outer.green() < 0.55 * outer.red(), qPrintable(outer.name()));
 }
 
 QTEST_MAIN(TstViewportWidget)

@@ -61,7 +61,10 @@ void main()
     float diffuse = max(dot(n, lightDirection), 0.0);
     vec3 h = normalize(lightDirection + v);
     float specular = pow(max(dot(n, h), 0.0), 40.0) * 0.12;
-    vec3 c = kd * (0.32 + 0.68 * diffuse * lit) + vec3(specular * lit);
+    // The microscope's coaxial illumination lights what the eye sees (the cut face,
+    // the lumen); the oblique lamp gives the shadows that cue depth.
+    float coaxial = max(dot(n, v), 0.0);
+    vec3 c = kd * (0.18 + 0.55 * diffuse * lit + 0.35 * coaxial) + vec3(specular * lit);
     fragColor = vec4(clamp(c, 0.0, 1.0), 1.0);
 }
 )";
