@@ -96,7 +96,8 @@ Qt3DRender::QRenderPass* makePass(const QString& name, Qt3DRender::QShaderProgra
 
 }  // namespace
 
-SceneEffect::SceneEffect(Qt3DRender::QAbstractTexture* shadowMap, Qt3DCore::QNode* parent) : Qt3DRender::QEffect(parent)
+SceneEffect::SceneEffect(Qt3DRender::QAbstractTexture* shadowMap, bool castsShadows, Qt3DCore::QNode* parent)
+    : Qt3DRender::QEffect(parent)
 {
     auto* technique = new Qt3DRender::QTechnique(this);
     technique->graphicsApiFilter()->setApi(Qt3DRender::QGraphicsApiFilter::OpenGL);
@@ -115,12 +116,14 @@ SceneEffect::SceneEffect(Qt3DRender::QAbstractTexture* shadowMap, Qt3DCore::QNod
     depthOnly->setVertexShaderCode(kDepthVertex);
     depthOnly->setFragmentShaderCode(kDepthFragment);
 
-    Qt3DRender::QRenderPass* shadow = makePass(QStringLiteral("shadow"), depthOnly, technique);
-    auto* offset = new Qt3DRender::QPolygonOffset(shadow);
-    offset->setScaleFactor(2.f);
-    offset->setDepthSteps(4.f);
-    shadow->addRenderState(offset);
-    technique->addRenderPass(shadow);
+    if (castsShadows) {
+        Qt3DRender::QRenderPass* shadow = makePass(QStringLiteral("shadow"), depthOnly, technique);
+        auto* offset = new Qt3DRender::QPolygonOffset(shadow);
+        offset->setScaleFactor(2.f);
+        offset->setDepthSteps(4.f);
+        shadow->addRenderState(offset);
+        technique->addRenderPass(shadow);
+    }
     technique->addRenderPass(makePass(QStringLiteral("colour"), shading, technique));
     for (bool left : {true, false}) {
         Qt3DRender::QRenderPass* eye = makePass(left ? QStringLiteral("left") : QStringLiteral("right"), shading, technique);

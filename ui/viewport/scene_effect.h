@@ -22,7 +22,8 @@ namespace ui::viewport {
 
 class SceneEffect : public Qt3DRender::QEffect {
 public:
-    SceneEffect(Qt3DRender::QAbstractTexture* shadowMap, Qt3DCore::QNode* parent);
+    // castsShadows = false leaves out the shadow pass: for the mat, which only receives.
+    SceneEffect(Qt3DRender::QAbstractTexture* shadowMap, bool castsShadows, Qt3DCore::QNode* parent);
 
     void setLight(const QVector3D& directionTowardsLight, const QMatrix4x4& lightViewProjection);
     // A material of this effect with its own diffuse colour.

@@ -99,6 +99,7 @@ struct ViewportWidget::Impl {
     viewport::EyeCameras cameras;
     std::unique_ptr<viewport::StereoFrameGraph> graph;
     viewport::SceneEffect* effect = nullptr;
+    viewport::SceneEffect* matEffect = nullptr;  // receives shadows, casts none
     std::map<QRgb, Qt3DRender::QMaterial*> materials;
     std::map<std::string, DrawnObject> objects;
     std::map<std::string, DrawnThread> threads;
@@ -158,14 +159,15 @@ ViewportWidget::ViewportWidget(QWidget* parent) : QWidget(parent), d(std::make_u
     for (Qt3DRender::QCamera** cam : {&d->cameras.centre, &d->cameras.left, &d->cameras.right, &d->cameras.light})
         *cam = new Qt3DRender::QCamera(d->root);
     d->graph = std::make_unique<viewport::StereoFrameGraph>(d->window, d->cameras, backgroundColour(), d->root);
-    d->effect = new viewport::SceneEffect(d->graph->shadowMap(), d->root);
+    d->effect = new viewport::SceneEffect(d->graph->shadowMap(), true, d->root);
+    d->matEffect = new viewport::SceneEffect(d->graph->shadowMap(), false, d->root);
     d->window->setActiveFrameGraph(d->graph->root());
 
     auto* frame = new Qt3DLogic::QFrameAction(d->root);
     d->root->addComponent(frame);
     connect(frame, &Qt3DLogic::QFrameAction::triggered, this, [this](float) { onFrame(); });
 
-    d->background = std::make_unique<SurfaceMesh>(d->root, d->material(backgroundColour()));
+    d->background = std::make_unique<SurfaceMesh>(d->root, d->matEffect->createMaterial(backgroundColour(), d->root));
     d->background->setTopology({0, 1, 2, 0, 2, 3});
     const float s = kBackgroundHalfSize_mm;
     d->background->setPositions({-s, -s, 0, s, -s, 0, s, s, 0, -s, s, 0});
@@ -448,6 +450,7 @@ void ViewportWidget::updateCameras()
     d->cameras.light->setUpVector(QVector3D(0, 1, 0));
     d->cameras.light->lens()->setProjectionMatrix(lightProj);
     d->effect->setLight(kTowardsLight, lightProj * lightView);
+    d->matEffect->setLight(kTowardsLight, lightProj * lightView);
     d->input->setViewAxes(mc.right(), mc.up(), mc.forward());
     emit viewChanged();
 }
