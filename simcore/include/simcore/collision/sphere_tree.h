@@ -1,0 +1,79 @@
+#pragma once
+// Bounding-sphere hierarchy over a deforming object's primitives (Quinlan's sphere
+// trees, with the update-instead-of-rebuild of deforming-object trees): built top
+// down once, refitted bottom up every step, rebuilt only when the refitted tree
+// has degraded. Nodes live in flat arrays; a node's children are stored next to
+// each other at higher indices than the node, so a refit is one reverse sweep.
+#include <simcore/collision/primitives.h>
+
+namespace simcore {
+
+struct Sphere {
+    Vec3 center = Vec3::Zero();  // mm
+    double radius = 0.0;         // mm
+};
+
+struct SphereTreeDef {
+    int leafSize = 2;  // primitives per leaf, 1..8: fewer nodes to refit against more leaf tests
+    // update() rebuilds when degradation() exceeds this (dimensionless, 1 = as built).
+    // Uniform scaling keeps degradation at 1 and rigid motion near it; a tree whose
+    // subtrees have been pulled apart (a collapsed vessel reopening, a thread folded
+    // into a hairpin and straightened) grows above it.
+    double rebuildDegradation = 1.5;
+};
+
+class SphereTree {
+public:
+    SphereTree() = default;
+    // Validates the primitives against positions.size() (DefinitionError) and builds.
+    SphereTree(PrimitiveList primitives, std::span<const Vec3> positions, const SphereTreeDef& def = {});
+
+    // Top-down build: split the primitives' centroids at the median of their widest axis.
+    void rebuild(std::span<const Vec3> positions);
+    // Bottom-up: each leaf's sphere from its primitives' nodes, each parent the
+    // smallest sphere containing its two children's spheres.
+    void refit(std::span<const Vec3> positions);
+    // refit(), then rebuild() if degradation() > def.rebuildDegradation. Returns true if it rebuilt.
+    bool update(std::span<const Vec3> positions);
+
+    // How much the refitted tree has grown beyond what the primitives themselves
+    // have: (Σ node radii / Σ at the last build) / (Σ primitive sizes / Σ at the
+    // last build), a primitive's size being its longest edge. Deformation that the
+    // primitives share (stretch, bend, scaling) cancels; what remains is the
+    // partition no longer matching the shape. Costs nothing extra: refit() sums both.
+    double degradation() const;
+    double nodeRadiusSum() const { return internalSum_ + leafSum_; }  // mm
+    double internalRadiusSum() const { return internalSum_; }  // mm
+    double leafRadiusSum() const { return leafSum_; }          // mm
+    double primitiveSizeSum() const { return primitiveSizeSum_; }  // mm, Σ longest edges
+    int rebuildCount() const { return rebuilds_; }
+
+    const PrimitiveList& primitives() const { return prims_; }
+    const SphereTreeDef& def() const { return def_; }
+    int nodeCount() const { return static_cast<int>(spheres_.size()); }
+    const std::vector<Sphere>& spheres() const { return spheres_; }
+    const Sphere& sphere(int node) const { return spheres_[node]; }
+    const Sphere& bounds() const { return spheres_.front(); }
+    bool isLeaf(int node) const { return count_[node] > 0; }
+    int firstChild(int node) const { return first_[node]; }  // the second child is firstChild + 1
+    std::span<const std::int32_t> leafPrimitives(int node) const
+    {
+        return {order_.data() + first_[node], static_cast<std::size_t>(count_[node])};
+    }
+
+private:
+    PrimitiveList prims_;
+    SphereTreeDef def_;
+    std::vector<Sphere> spheres_;
+    std::vector<std::int32_t> first_;  // internal: first child; leaf: offset into order_
+    std::vector<std::int32_t> count_;  // 0 for internal nodes, primitives for leaves
+    std::vector<std::int32_t> order_;  // primitive indices grouped by leaf
+    double internalSum_ = 0, leafSum_ = 0, primitiveSizeSum_ = 0, treeSum0_ = 0, primitiveSizeSum0_ = 0;
+    int rebuilds_ = 0;
+};
+
+// Smallest sphere containing both (exact, padded by a few ulps so that
+// containment survives rounding).
+Sphere enclosingSphere(const Sphere& a, const Sphere& b);
+
+}  // namespace simcore

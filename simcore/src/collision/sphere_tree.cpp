@@ -1,0 +1,151 @@
+#include <simcore/collision/sphere_tree.h>
+#include <simcore/definition_error.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace simcore {
+
+namespace {
+// Padding that keeps "every sphere contains what it bounds" true after rounding:
+// distances in millimetre scenes are exact to ~1e-15 mm, this is a thousand times that.
+double pad(double r) { return r + 1e-12 * (1.0 + r); }
+}  // namespace
+
+Sphere enclosingSphere(const Sphere& a, const Sphere& b)
+{
+    const Vec3 d = b.center - a.center;
+    const double dist = d.norm();
+    if (dist + b.radius <= a.radius) return a;
+    if (dist + a.radius <= b.radius) return b;
+    const double R = 0.5 * (dist + a.radius + b.radius);
+    // dist > 0 here: with dist == 0 one of the two tests above holds.
+    return {a.center + ((R - a.radius) / dist) * d, pad(R)};
+}
+
+SphereTree::SphereTree(PrimitiveList primitives, std::span<const Vec3> positions, const SphereTreeDef& def)
+    : prims_(std::move(primitives)), def_(def)
+{
+    if (def_.leafSize < 1 || def_.leafSize > 8)
+        throw DefinitionError("SphereTreeDef.leafSize", "must be in 1..8, got " + std::to_string(def_.leafSize));
+    if (!(def_.rebuildDegradation >= 1.0))
+        throw DefinitionError("SphereTreeDef.rebuildDegradation",
+                              "must be >= 1 (1 = as built), got " + std::to_string(def_.rebuildDegradation));
+    validate(prims_, positions.size());
+    rebuild(positions);
+}
+
+void SphereTree::rebuild(std::span<const Vec3> positions)
+{
+    const int n = static_cast<int>(prims_.size());
+    spheres_.clear();
+    first_.clear();
+    count_.clear();
+    order_.resize(n);
+    for (int i = 0; i < n; ++i) order_[i] = i;
+    if (n == 0) return;
+
+    const int used = prims_.nodesPerPrimitive();
+    std::vector<Vec3> centroid(n);
+    for (int i = 0; i < n; ++i) {
+        Vec3 c = Vec3::Zero();
+        for (int k = 0; k < used; ++k) c += positions[prims_.nodes[i][k]];
+        centroid[i] = c / used;
+    }
+
+    struct Task {
+        int node, begin, end;
+    };
+    std::vector<Task> stack;
+    auto newNode = [&] {
+        spheres_.emplace_back();
+        first_.push_back(0);
+        count_.push_back(0);
+        return static_cast<int>(spheres_.size()) - 1;
+    };
+    stack.push_back({newNode(), 0, n});
+    while (!stack.empty()) {
+        const Task t = stack.back();
+        stack.pop_back();
+        if (t.end - t.begin <= def_.leafSize) {
+            first_[t.node] = t.begin;
+            count_[t.node] = t.end - t.begin;
+            continue;
+        }
+        Eigen::AlignedBox3d box;
+        for (int i = t.begin; i < t.end; ++i) box.extend(centroid[order_[i]]);
+        int axis = 0;
+        box.sizes().maxCoeff(&axis);
+        const int mid = (t.begin + t.end) / 2;
+        std::nth_element(order_.begin() + t.begin, order_.begin() + mid, order_.begin() + t.end,
+                         [&](int a, int b) { return centroid[a][axis] < centroid[b][axis]; });
+        const int left = newNode();
+        newNode();
+        first_[t.node] = left;
+        stack.push_back({left + 1, mid, t.end});
+        stack.push_back({left, t.begin, mid});
+    }
+    refit(positions);
+    treeSum0_ = internalSum_ + leafSum_;
+    primitiveSizeSum0_ = primitiveSizeSum_;
+    ++rebuilds_;
+}
+
+void SphereTree::refit(std::span<const Vec3> positions)
+{
+    const auto& nodes = prims_.nodes;
+    const double inflate = prims_.radius_mm;
+    double internalSum = 0, leafSum = 0, primSum = 0;
+    for (int i = nodeCount() - 1; i >= 0; --i) {
+        if (count_[i] > 0) {
+            const std::int32_t* p = order_.data() + first_[i];
+            const int cnt = count_[i];
+            Vec3 lo = positions[nodes[p[0]][0]], hi = lo;
+            for (int j = 0; j < cnt; ++j)
+                for (int k = 0; k < 3; ++k) {
+                    const Vec3& x = positions[nodes[p[j]][k]];
+                    lo = lo.cwiseMin(x);
+                    hi = hi.cwiseMax(x);
+                }
+            const Vec3 c = 0.5 * (lo + hi);
+            double r2 = 0;
+            for (int j = 0; j < cnt; ++j) {
+                const auto& nd = nodes[p[j]];
+                const Vec3 &x0 = positions[nd[0]], &x1 = positions[nd[1]], &x2 = positions[nd[2]];
+                r2 = std::max({r2, (x0 - c).squaredNorm(), (x1 - c).squaredNorm(), (x2 - c).squaredNorm()});
+                // A primitive's own size (longest edge) does not depend on the partition:
+                // the reference the tree's growth is measured against.
+                primSum += std::sqrt(std::max({(x1 - x0).squaredNorm(), (x2 - x1).squaredNorm(), (x0 - x2).squaredNorm()}));
+            }
+            spheres_[i] = {c, pad(std::sqrt(r2) + inflate)};
+            leafSum += spheres_[i].radius;
+        } else {
+            const int l = first_[i];
+            spheres_[i] = enclosingSphere(spheres_[l], spheres_[l + 1]);
+            internalSum += spheres_[i].radius;
+        }
+    }
+    internalSum_ = internalSum;
+    leafSum_ = leafSum;
+    primitiveSizeSum_ = primSum;
+}
+
+double SphereTree::degradation() const
+{
+    if (!(treeSum0_ > 0)) return 1.0;
+    const double treeGrowth = (internalSum_ + leafSum_) / treeSum0_;
+    // Point clouds have no primitive size: their tree's growth alone is the measure.
+    if (!(primitiveSizeSum0_ > 0) || !(primitiveSizeSum_ > 0)) return treeGrowth;
+    return treeGrowth / (primitiveSizeSum_ / primitiveSizeSum0_);
+}
+
+bool SphereTree::update(std::span<const Vec3> positions)
+{
+    refit(positions);
+    if (degradation() <= def_.rebuildDegradation) return false;
+    rebuild(positions);
+    return true;
+}
+
+}  // namespace simcore

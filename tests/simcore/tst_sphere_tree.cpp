@@ -1,0 +1,237 @@
+// Sphere tree: structure after build, validity after large deformations (every
+// sphere contains its children and its primitives), the degradation measure and
+// the rebuild it triggers.
+#include "collision_fixtures.h"
+
+#include <simcore/collision/sphere_tree.h>
+#include <simcore/definition_error.h>
+#include <simcore/tissue/vessel_builder.h>
+
+#include <QtTest>
+
+using namespace simcore;
+using namespace collision_fixtures;
+
+class TstSphereTree : public QObject {
+    Q_OBJECT
+private slots:
+    void buildCoversEveryPrimitiveOnce_data();
+    void buildCoversEveryPrimitiveOnce();
+    void refitStaysValidUnderLargeDeformation();
+    void rigidMotionAndScalingDoNotDegrade();
+    void reopeningACollapsedVesselTriggersRebuild();
+    void straighteningAHairpinThreadTriggersRebuild();
+    void badDefinitionsAreRefused();
+};
+
+namespace {
+
+BuiltVessel smallVessel()
+{
+    VesselDef d;
+    d.rings = 20;
+    d.nodesPerRing = 16;
+    return buildVessel(d);
+}
+
+// Returns the worst violation (mm) of "contains": parent sphere vs children, leaf
+// sphere vs its primitives' nodes inflated by the radius. <= 0 means valid.
+double worstContainment(const SphereTree& t, std::span<const Vec3> pos)
+{
+    double worst = -1e300;
+    for (int n = 0; n < t.nodeCount(); ++n) {
+        const Sphere& s = t.sphere(n);
+        if (t.isLeaf(n)) {
+            for (const auto p : t.leafPrimitives(n))
+                for (int k = 0; k < 3; ++k) {
+                    const Vec3& x = pos[t.primitives().nodes[p][k]];
+                    worst = std::max(worst, (x - s.center).norm() + t.primitives().radius_mm - s.radius);
+                }
+        } else {
+            for (int c = 0; c < 2; ++c) {
+                const Sphere& k = t.sphere(t.firstChild(n) + c);
+                worst = std::max(worst, (k.center - s.center).norm() + k.radius - s.radius);
+            }
+        }
+    }
+    return worst;
+}
+
+}  // namespace
+
+void TstSphereTree::buildCoversEveryPrimitiveOnce_data()
+{
+    QTest::addColumn<int>("leafSize");
+    QTest::addColumn<int>("kind");
+    for (int leaf : {1, 2, 4, 8})
+        for (int kind = 0; kind < 3; ++kind)
+            QTest::addRow("leaf%d-kind%d", leaf, kind) << leaf << kind;
+}
+
+void TstSphereTree::buildCoversEveryPrimitiveOnce()
+{
+    QFETCH(int, leafSize);
+    QFETCH(int, kind);
+    const auto v = smallVessel();
+    const auto& pos = v.mesh.restPositions;
+    PrimitiveList prims;
+    if (kind == 0) {
+        std::vector<std::int32_t> all(pos.size());
+        for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<std::int32_t>(i);
+        prims = pointPrimitives(all, 0.01);
+    } else if (kind == 1) {
+        prims = capsulePrimitives(v.mesh.links, 0.02);
+    } else {
+        prims = trianglePrimitives(v.mesh.triangles);
+    }
+    const SphereTree t(prims, pos, SphereTreeDef{leafSize, 1.5});
+    std::vector<int> seen(prims.size(), 0);
+    int leaves = 0, maxDepth = 0;
+    std::vector<int> depth(t.nodeCount(), 0);
+    for (int n = 0; n < t.nodeCount(); ++n) {
+        if (t.isLeaf(n)) {
+            ++leaves;
+            QVERIFY(static_cast<int>(t.leafPrimitives(n).size()) <= leafSize);
+            for (auto p : t.leafPrimitives(n)) ++seen[p];
+        } else {
+            // children after their parent: what makes the refit one reverse sweep
+            QVERIFY(t.firstChild(n) > n);
+            depth[t.firstChild(n)] = depth[t.firstChild(n) + 1] = depth[n] + 1;
+        }
+        maxDepth = std::max(maxDepth, depth[n]);
+    }
+    for (int s : seen) QCOMPARE(s, 1);
+    QCOMPARE(t.nodeCount(), 2 * leaves - 1);
+    // Median splits: balanced to within one level of log2(leaves).
+    QVERIFY(maxDepth <= static_cast<int>(std::ceil(std::log2(double(leaves)))) + 1);
+    QVERIFY(worstContainment(t, pos) <= 0.0);
+    QCOMPARE(t.degradation(), 1.0);
+}
+
+void TstSphereTree::refitStaysValidUnderLargeDeformation()
+{
+    std::mt19937_64 rng(5001);
+    const auto v = smallVessel();
+    const auto& rest = v.mesh.restPositions;
+    // Huge for a 1 mm vessel: grabs of up to 3 mm and per-node noise of 0.2 mm.
+    SphereTreeDef def;
+    def.rebuildDegradation = 1e9;  // never rebuild: validity must come from the refit alone
+    SphereTree tris(trianglePrimitives(v.mesh.triangles, 0.005), rest, def);
+    SphereTree caps(capsulePrimitives(v.mesh.links, 0.01), rest, def);
+    for (int c = 0; c < 200; ++c) {
+        const Field f = randomField(rng, {-6, -0.5, -0.5}, {0, 0.5, 0.5}, 3.0);
+        const auto pos = deform(rest, f, rng, 0.2);
+        tris.refit(pos);
+        caps.refit(pos);
+        QVERIFY2(worstContainment(tris, pos) <= 0.0, qPrintable(QString("case %1").arg(c)));
+        QVERIFY2(worstContainment(caps, pos) <= 0.0, qPrintable(QString("case %1").arg(c)));
+    }
+    QCOMPARE(tris.rebuildCount(), 1);  // the initial build only
+}
+
+void TstSphereTree::rigidMotionAndScalingDoNotDegrade()
+{
+    const auto v = smallVessel();
+    const auto& rest = v.mesh.restPositions;
+    SphereTree t(trianglePrimitives(v.mesh.triangles), rest);
+    std::vector<Vec3> pos(rest.size());
+    // Uniform scaling about any point scales every sphere alike: exactly 1 (up to padding).
+    for (std::size_t i = 0; i < rest.size(); ++i) pos[i] = Vec3(1, 2, 3) + 2.5 * (rest[i] - Vec3(1, 2, 3));
+    QVERIFY(!t.update(pos));
+    QVERIFY(std::abs(t.degradation() - 1.0) < 1e-9);
+    // A rotation moves the leaves' box centres, so the spheres change a little, but
+    // nowhere near the rebuild threshold.
+    const Eigen::AngleAxisd rot(0.7, Vec3(1, 1, 0).normalized());
+    for (std::size_t i = 0; i < rest.size(); ++i) pos[i] = rot * rest[i] + Vec3(3, -1, 2);
+    QVERIFY(!t.update(pos));
+    QVERIFY(std::abs(t.degradation() - 1.0) < 0.1);
+    // Bending the whole vessel through a right angle (a smooth, large, real deformation).
+    for (std::size_t i = 0; i < rest.size(); ++i) {
+        const Vec3& x = rest[i];
+        const double phi = (x.x() + 6.0) / 6.0 * std::numbers::pi / 2, R = 6.0 / (std::numbers::pi / 2);
+        pos[i] = {(R - x.z()) * std::sin(phi), x.y(), R - (R - x.z()) * std::cos(phi)};
+    }
+    QVERIFY(!t.update(pos));
+    QVERIFY(t.degradation() < 1.2);
+    QCOMPARE(t.rebuildCount(), 1);
+}
+
+void TstSphereTree::reopeningACollapsedVesselTriggersRebuild()
+{
+    // Built on a vessel pinched flat (z squeezed 50x: top and bottom walls touch), so
+    // the build groups top- and bottom-wall faces together. Releasing it to round pulls
+    // those groups apart while every face keeps its size: the refitted tree has degraded.
+    const auto v = smallVessel();
+    const auto& rest = v.mesh.restPositions;
+    std::vector<Vec3> flat = rest;
+    for (auto& p : flat) p.z() *= 0.02;
+    SphereTree t(trianglePrimitives(v.mesh.triangles), flat);
+    t.refit(rest);
+    const double measured = t.degradation();
+    const SphereTree fresh(trianglePrimitives(v.mesh.triangles), rest);
+    const double actual = t.nodeRadiusSum() / fresh.nodeRadiusSum();
+    // The measure crosses the threshold, and a fresh build really is much tighter.
+    QVERIFY2(measured > 1.5, qPrintable(QString::number(measured)));
+    QVERIFY2(actual > 1.25, qPrintable(QString::number(actual)));
+    // (measured here 1.61 against an actual 1.31: the measure errs towards rebuilding)
+
+    SphereTree u(trianglePrimitives(v.mesh.triangles), flat);
+    QCOMPARE(u.rebuildCount(), 1);
+    QVERIFY(u.update(rest));  // over the threshold: rebuilt
+    QCOMPARE(u.rebuildCount(), 2);
+    QCOMPARE(u.degradation(), 1.0);
+    QCOMPARE(u.nodeRadiusSum(), fresh.nodeRadiusSum());
+    QVERIFY(!u.update(rest));
+    // With a threshold above what the release does, no rebuild.
+    SphereTree w(trianglePrimitives(v.mesh.triangles), flat, SphereTreeDef{2, measured + 0.01});
+    QVERIFY(!w.update(rest));
+    QCOMPARE(w.rebuildCount(), 1);
+}
+
+void TstSphereTree::straighteningAHairpinThreadTriggersRebuild()
+{
+    // 101 nodes folded in half with 0.02 mm between the legs: the build pairs segment
+    // i with its neighbour across the fold. Pulled straight, those groups span the
+    // thread while each segment keeps its 0.05 mm length.
+    const int n = 101;
+    std::vector<Vec3> folded(n), straight(n);
+    for (int i = 0; i < n; ++i) {
+        const int j = i <= 50 ? i : 100 - i;
+        folded[i] = {0.05 * j, i <= 50 ? 0.0 : 0.02, 0.0};
+        straight[i] = {0.05 * i, 0.0, 0.0};
+    }
+    SphereTree t(polylineCapsules(n, 0.01), folded, SphereTreeDef{2, 1.5});
+    t.refit(straight);
+    const SphereTree fresh(polylineCapsules(n, 0.01), straight, SphereTreeDef{2, 1.5});
+    const double actual = t.nodeRadiusSum() / fresh.nodeRadiusSum();
+    QVERIFY2(t.degradation() > 2.0, qPrintable(QString::number(t.degradation())));
+    QVERIFY2(actual > 2.0, qPrintable(QString::number(actual)));
+    SphereTree u(polylineCapsules(n, 0.01), folded);
+    QVERIFY(u.update(straight));
+    QCOMPARE(u.rebuildCount(), 2);
+    QCOMPARE(u.nodeRadiusSum(), fresh.nodeRadiusSum());
+}
+
+void TstSphereTree::badDefinitionsAreRefused()
+{
+    const auto v = smallVessel();
+    const auto& pos = v.mesh.restPositions;
+    auto tris = v.mesh.triangles;
+    tris[7][1] = static_cast<std::int32_t>(pos.size());
+    try {
+        SphereTree t(trianglePrimitives(tris), pos);
+        QFAIL("an out-of-range node index was accepted");
+    } catch (const DefinitionError& e) {
+        QVERIFY(QString(e.what()).contains("PrimitiveList.nodes"));
+        QVERIFY(QString(e.what()).contains("primitive 7"));
+    }
+    QVERIFY_THROWS_EXCEPTION(DefinitionError, SphereTree(trianglePrimitives(v.mesh.triangles), pos, SphereTreeDef{0, 1.5}));
+    QVERIFY_THROWS_EXCEPTION(DefinitionError, SphereTree(trianglePrimitives(v.mesh.triangles), pos, SphereTreeDef{2, 0.5}));
+    QVERIFY_THROWS_EXCEPTION(DefinitionError, SphereTree(trianglePrimitives(v.mesh.triangles, -1.0), pos));
+    // An empty object is a valid (empty) tree.
+    const SphereTree empty(trianglePrimitives({}), pos);
+    QCOMPARE(empty.nodeCount(), 0);
+}
+
+QTEST_GUILESS_MAIN(TstSphereTree)
+#include "tst_sphere_tree.moc"
