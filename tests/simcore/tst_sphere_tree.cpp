@@ -138,13 +138,13 @@ void TstSphereTree::rigidMotionAndScalingDoNotDegrade()
     // Uniform scaling about any point scales every sphere alike: exactly 1 (up to padding).
     for (std::size_t i = 0; i < rest.size(); ++i) pos[i] = Vec3(1, 2, 3) + 2.5 * (rest[i] - Vec3(1, 2, 3));
     QVERIFY(!t.update(pos));
-    QVERIFY(std::abs(t.degradation() - 1.0) < 1e-9);
+    QVERIFY(std::abs(t.measureDegradation(pos) - 1.0) < 1e-9);
     // A rotation moves the leaves' box centres, so the spheres change a little, but
     // nowhere near the rebuild threshold.
     const Eigen::AngleAxisd rot(0.7, Vec3(1, 1, 0).normalized());
     for (std::size_t i = 0; i < rest.size(); ++i) pos[i] = rot * rest[i] + Vec3(3, -1, 2);
     QVERIFY(!t.update(pos));
-    QVERIFY(std::abs(t.degradation() - 1.0) < 0.1);
+    QVERIFY(std::abs(t.measureDegradation(pos) - 1.0) < 0.1);
     // Bending the whole vessel through a right angle (a smooth, large, real deformation).
     for (std::size_t i = 0; i < rest.size(); ++i) {
         const Vec3& x = rest[i];
@@ -152,7 +152,7 @@ void TstSphereTree::rigidMotionAndScalingDoNotDegrade()
         pos[i] = {(R - x.z()) * std::sin(phi), x.y(), R - (R - x.z()) * std::cos(phi)};
     }
     QVERIFY(!t.update(pos));
-    QVERIFY(t.degradation() < 1.2);
+    QVERIFY(t.measureDegradation(pos) < 1.2);
     QCOMPARE(t.rebuildCount(), 1);
 }
 
@@ -167,7 +167,7 @@ void TstSphereTree::reopeningACollapsedVesselTriggersRebuild()
     for (auto& p : flat) p.z() *= 0.02;
     SphereTree t(trianglePrimitives(v.mesh.triangles), flat);
     t.refit(rest);
-    const double measured = t.degradation();
+    const double measured = t.measureDegradation(rest);
     const SphereTree fresh(trianglePrimitives(v.mesh.triangles), rest);
     const double actual = t.nodeRadiusSum() / fresh.nodeRadiusSum();
     // The measure crosses the threshold, and a fresh build really is much tighter.
@@ -175,15 +175,17 @@ void TstSphereTree::reopeningACollapsedVesselTriggersRebuild()
     QVERIFY2(actual > 1.25, qPrintable(QString::number(actual)));
     // (measured here 1.61 against an actual 1.31: the measure errs towards rebuilding)
 
-    SphereTree u(trianglePrimitives(v.mesh.triangles), flat);
+    SphereTree u(trianglePrimitives(v.mesh.triangles), flat, SphereTreeDef{4, 1.5, 3});
     QCOMPARE(u.rebuildCount(), 1);
+    QVERIFY(!u.update(rest));  // measured on every third update only
+    QVERIFY(!u.update(rest));
     QVERIFY(u.update(rest));  // over the threshold: rebuilt
     QCOMPARE(u.rebuildCount(), 2);
     QCOMPARE(u.degradation(), 1.0);
     QCOMPARE(u.nodeRadiusSum(), fresh.nodeRadiusSum());
-    QVERIFY(!u.update(rest));
+    for (int i = 0; i < 6; ++i) QVERIFY(!u.update(rest));
     // With a threshold above what the release does, no rebuild.
-    SphereTree w(trianglePrimitives(v.mesh.triangles), flat, SphereTreeDef{2, measured + 0.01});
+    SphereTree w(trianglePrimitives(v.mesh.triangles), flat, SphereTreeDef{4, measured + 0.01, 1});
     QVERIFY(!w.update(rest));
     QCOMPARE(w.rebuildCount(), 1);
 }
@@ -200,13 +202,14 @@ void TstSphereTree::straighteningAHairpinThreadTriggersRebuild()
         folded[i] = {0.05 * j, i <= 50 ? 0.0 : 0.02, 0.0};
         straight[i] = {0.05 * i, 0.0, 0.0};
     }
-    SphereTree t(polylineCapsules(n, 0.01), folded, SphereTreeDef{2, 1.5});
+    const SphereTreeDef def{2, 1.5, 1};
+    SphereTree t(polylineCapsules(n, 0.01), folded, def);
     t.refit(straight);
-    const SphereTree fresh(polylineCapsules(n, 0.01), straight, SphereTreeDef{2, 1.5});
+    const SphereTree fresh(polylineCapsules(n, 0.01), straight, def);
     const double actual = t.nodeRadiusSum() / fresh.nodeRadiusSum();
-    QVERIFY2(t.degradation() > 2.0, qPrintable(QString::number(t.degradation())));
+    QVERIFY2(t.measureDegradation(straight) > 2.0, qPrintable(QString::number(t.degradation())));
     QVERIFY2(actual > 2.0, qPrintable(QString::number(actual)));
-    SphereTree u(polylineCapsules(n, 0.01), folded);
+    SphereTree u(polylineCapsules(n, 0.01), folded, def);
     QVERIFY(u.update(straight));
     QCOMPARE(u.rebuildCount(), 2);
     QCOMPARE(u.nodeRadiusSum(), fresh.nodeRadiusSum());
@@ -227,6 +230,7 @@ void TstSphereTree::badDefinitionsAreRefused()
     }
     QVERIFY_THROWS_EXCEPTION(DefinitionError, SphereTree(trianglePrimitives(v.mesh.triangles), pos, SphereTreeDef{0, 1.5}));
     QVERIFY_THROWS_EXCEPTION(DefinitionError, SphereTree(trianglePrimitives(v.mesh.triangles), pos, SphereTreeDef{2, 0.5}));
+    QVERIFY_THROWS_EXCEPTION(DefinitionError, SphereTree(trianglePrimitives(v.mesh.triangles), pos, SphereTreeDef{2, 1.5, 0}));
     QVERIFY_THROWS_EXCEPTION(DefinitionError, SphereTree(trianglePrimitives(v.mesh.triangles, -1.0), pos));
     // An empty object is a valid (empty) tree.
     const SphereTree empty(trianglePrimitives({}), pos);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace simcore::detail {
@@ -46,7 +47,32 @@ void gather(const PrimitiveList& p, int i, std::span<const Vec3> pos, Vec3 out[3
     for (int k = 0; k < 3; ++k) out[k] = pos[p.nodes[i][k]];
 }
 
+// Boxes of the two primitives' nodes more than `reach` apart along an axis: the
+// cores are too, so the exact (and far dearer) distance is not needed.
+bool boxesApart(const Vec3 va[3], const Vec3 vb[3], double reach)
+{
+    const Vec3 loA = va[0].cwiseMin(va[1]).cwiseMin(va[2]), hiA = va[0].cwiseMax(va[1]).cwiseMax(va[2]);
+    const Vec3 loB = vb[0].cwiseMin(vb[1]).cwiseMin(vb[2]), hiB = vb[0].cwiseMax(vb[1]).cwiseMax(vb[2]);
+    return ((loB - hiA).array() > reach).any() || ((loA - hiB).array() > reach).any();
+}
+
 Vec3 triangleNormal(const Vec3 v[3]) { return (v[1] - v[0]).cross(v[2] - v[0]); }
+
+// All of `pts` on one side of triangle t's plane, farther than reach: apart.
+bool beyondPlane(const Vec3 t[3], const Vec3* pts, int n, double reach)
+{
+    const Vec3 nrm = triangleNormal(t);
+    const double limit = reach * nrm.norm();
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int i = 0; i < n; ++i) {
+        const double d = nrm.dot(pts[i] - t[0]);
+        lo = std::min(lo, d);
+        hi = std::max(hi, d);
+    }
+    return lo > limit || hi < -limit;
+}
+
+int usedNodes(PrimitiveKind k) { return k == PrimitiveKind::Point ? 1 : k == PrimitiveKind::Capsule ? 2 : 3; }
 
 // Unit normal from b towards a; falls back on face normals when the cores meet.
 Vec3 contactNormal(const ClosestPair& c, PrimitiveKind ka, const Vec3* va, PrimitiveKind kb, const Vec3* vb)
@@ -90,8 +116,10 @@ bool sphereHit(const PrimitiveList& prims, int i, std::span<const Vec3> pos, con
 {
     Vec3 v[3];
     gather(prims, i, pos, v);
-    const ClosestPair c = closestByKind(prims.kind, v, PrimitiveKind::Point, &probe.center);
     const double reach = probe.radius + prims.radius_mm;
+    const Vec3 centre[3] = {probe.center, probe.center, probe.center};
+    if (boxesApart(v, centre, reach)) return false;
+    const ClosestPair c = closestByKind(prims.kind, v, PrimitiveKind::Point, &probe.center);
     if (!(c.distance <= reach)) return false;
     hit.primitive = i;
     hit.point = c.onA;
@@ -124,8 +152,11 @@ bool pairHit(const PrimitiveList& a, int ia, std::span<const Vec3> posA, const P
     Vec3 va[3], vb[3];
     gather(a, ia, posA, va);
     gather(b, ib, posB, vb);
-    const ClosestPair c = closestByKind(a.kind, va, b.kind, vb);
     const double reach = a.radius_mm + b.radius_mm;
+    if (boxesApart(va, vb, reach)) return false;
+    if (b.kind == PrimitiveKind::Triangle && beyondPlane(vb, va, usedNodes(a.kind), reach)) return false;
+    if (a.kind == PrimitiveKind::Triangle && beyondPlane(va, vb, usedNodes(b.kind), reach)) return false;
+    const ClosestPair c = closestByKind(a.kind, va, b.kind, vb);
     if (!(c.distance <= reach)) return false;
     hit.a = ia;
     hit.b = ib;
@@ -152,6 +183,15 @@ bool sweptHit(const PrimitiveList& prims, int i, std::span<const Vec3> previous,
 {
     if (prims.kind != PrimitiveKind::Triangle) return false;
     const auto& n = prims.nodes[i];
+    // Boxes over the whole step: the segment stays in the box of its four end
+    // positions, the triangle in the box of its six.
+    const Vec3 loS = p0.cwiseMin(p1).cwiseMin(q0).cwiseMin(q1), hiS = p0.cwiseMax(p1).cwiseMax(q0).cwiseMax(q1);
+    Vec3 loT = previous[n[0]], hiT = loT;
+    for (int k = 0; k < 3; ++k) {
+        loT = loT.cwiseMin(previous[n[k]]).cwiseMin(pos[n[k]]);
+        hiT = hiT.cwiseMax(previous[n[k]]).cwiseMax(pos[n[k]]);
+    }
+    if ((loT.array() > hiS.array()).any() || (loS.array() > hiT.array()).any()) return false;
     const auto h = sweptSegmentTriangle(p0, p1, q0, q1, previous[n[0]], previous[n[1]], previous[n[2]], pos[n[0]],
                                         pos[n[1]], pos[n[2]]);
     if (!h.hit) return false;

@@ -29,6 +29,9 @@ SphereTree::SphereTree(PrimitiveList primitives, std::span<const Vec3> positions
 {
     if (def_.leafSize < 1 || def_.leafSize > 8)
         throw DefinitionError("SphereTreeDef.leafSize", "must be in 1..8, got " + std::to_string(def_.leafSize));
+    if (def_.degradationCheckInterval < 1)
+        throw DefinitionError("SphereTreeDef.degradationCheckInterval",
+                              "must be >= 1, got " + std::to_string(def_.degradationCheckInterval));
     if (!(def_.rebuildDegradation >= 1.0))
         throw DefinitionError("SphereTreeDef.rebuildDegradation",
                               "must be >= 1 (1 = as built), got " + std::to_string(def_.rebuildDegradation));
@@ -86,7 +89,23 @@ void SphereTree::rebuild(std::span<const Vec3> positions)
         stack.push_back({left + 1, mid, t.end});
         stack.push_back({left, t.begin, mid});
     }
+    leafNodeFirst_.assign(spheres_.size() + 1, 0);
+    leafNodes_.clear();
+    std::vector<std::int32_t> scratch;
+    for (int node = 0; node < nodeCount(); ++node) {
+        leafNodeFirst_[node] = static_cast<std::int32_t>(leafNodes_.size());
+        if (count_[node] == 0) continue;
+        scratch.clear();
+        for (int j = 0; j < count_[node]; ++j)
+            for (int k = 0; k < used; ++k) scratch.push_back(prims_.nodes[order_[first_[node] + j]][k]);
+        std::sort(scratch.begin(), scratch.end());
+        scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
+        leafNodes_.insert(leafNodes_.end(), scratch.begin(), scratch.end());
+    }
+    leafNodeFirst_[nodeCount()] = static_cast<std::int32_t>(leafNodes_.size());
     refit(positions);
+    measureDegradation(positions);
+    sinceCheck_ = 0;
     treeSum0_ = internalSum_ + leafSum_;
     primitiveSizeSum0_ = primitiveSizeSum_;
     ++rebuilds_;
@@ -94,30 +113,21 @@ void SphereTree::rebuild(std::span<const Vec3> positions)
 
 void SphereTree::refit(std::span<const Vec3> positions)
 {
-    const auto& nodes = prims_.nodes;
     const double inflate = prims_.radius_mm;
-    double internalSum = 0, leafSum = 0, primSum = 0;
+    double internalSum = 0, leafSum = 0;
     for (int i = nodeCount() - 1; i >= 0; --i) {
         if (count_[i] > 0) {
-            const std::int32_t* p = order_.data() + first_[i];
-            const int cnt = count_[i];
-            Vec3 lo = positions[nodes[p[0]][0]], hi = lo;
-            for (int j = 0; j < cnt; ++j)
-                for (int k = 0; k < 3; ++k) {
-                    const Vec3& x = positions[nodes[p[j]][k]];
-                    lo = lo.cwiseMin(x);
-                    hi = hi.cwiseMax(x);
-                }
+            const std::int32_t* nd = leafNodes_.data() + leafNodeFirst_[i];
+            const int cnt = leafNodeFirst_[i + 1] - leafNodeFirst_[i];
+            Vec3 lo = positions[nd[0]], hi = lo;
+            for (int j = 1; j < cnt; ++j) {
+                const Vec3& x = positions[nd[j]];
+                lo = lo.cwiseMin(x);
+                hi = hi.cwiseMax(x);
+            }
             const Vec3 c = 0.5 * (lo + hi);
             double r2 = 0;
-            for (int j = 0; j < cnt; ++j) {
-                const auto& nd = nodes[p[j]];
-                const Vec3 &x0 = positions[nd[0]], &x1 = positions[nd[1]], &x2 = positions[nd[2]];
-                r2 = std::max({r2, (x0 - c).squaredNorm(), (x1 - c).squaredNorm(), (x2 - c).squaredNorm()});
-                // A primitive's own size (longest edge) does not depend on the partition:
-                // the reference the tree's growth is measured against.
-                primSum += std::sqrt(std::max({(x1 - x0).squaredNorm(), (x2 - x1).squaredNorm(), (x0 - x2).squaredNorm()}));
-            }
+            for (int j = 0; j < cnt; ++j) r2 = std::max(r2, (positions[nd[j]] - c).squaredNorm());
             spheres_[i] = {c, pad(std::sqrt(r2) + inflate)};
             leafSum += spheres_[i].radius;
         } else {
@@ -128,7 +138,19 @@ void SphereTree::refit(std::span<const Vec3> positions)
     }
     internalSum_ = internalSum;
     leafSum_ = leafSum;
-    primitiveSizeSum_ = primSum;
+}
+
+double SphereTree::measureDegradation(std::span<const Vec3> positions)
+{
+    // A primitive's own size (longest edge) does not depend on the partition: the
+    // reference the tree's growth is measured against.
+    double sum = 0;
+    for (const auto& nd : prims_.nodes) {
+        const Vec3 &x0 = positions[nd[0]], &x1 = positions[nd[1]], &x2 = positions[nd[2]];
+        sum += std::sqrt(std::max({(x1 - x0).squaredNorm(), (x2 - x1).squaredNorm(), (x0 - x2).squaredNorm()}));
+    }
+    primitiveSizeSum_ = sum;
+    return degradation();
 }
 
 double SphereTree::degradation() const
@@ -143,7 +165,9 @@ double SphereTree::degradation() const
 bool SphereTree::update(std::span<const Vec3> positions)
 {
     refit(positions);
-    if (degradation() <= def_.rebuildDegradation) return false;
+    if (++sinceCheck_ < def_.degradationCheckInterval) return false;
+    sinceCheck_ = 0;
+    if (measureDegradation(positions) <= def_.rebuildDegradation) return false;
     rebuild(positions);
     return true;
 }

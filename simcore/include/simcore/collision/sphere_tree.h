@@ -14,12 +14,15 @@ struct Sphere {
 };
 
 struct SphereTreeDef {
-    int leafSize = 2;  // primitives per leaf, 1..8: fewer nodes to refit against more leaf tests
+    int leafSize = 4;  // primitives per leaf, 1..8: fewer nodes to refit against more leaf tests
     // update() rebuilds when degradation() exceeds this (dimensionless, 1 = as built).
     // Uniform scaling keeps degradation at 1 and rigid motion near it; a tree whose
     // subtrees have been pulled apart (a collapsed vessel reopening, a thread folded
     // into a hairpin and straightened) grows above it.
     double rebuildDegradation = 1.5;
+    // update() measures degradation on every this many calls (>= 1): the measure
+    // changes slowly and costs a pass over the primitives.
+    int degradationCheckInterval = 8;
 };
 
 class SphereTree {
@@ -33,14 +36,19 @@ public:
     // Bottom-up: each leaf's sphere from its primitives' nodes, each parent the
     // smallest sphere containing its two children's spheres.
     void refit(std::span<const Vec3> positions);
-    // refit(), then rebuild() if degradation() > def.rebuildDegradation. Returns true if it rebuilt.
+    // refit(); every def.degradationCheckInterval calls also measureDegradation() and
+    // rebuild() if it exceeds def.rebuildDegradation. Returns true if it rebuilt.
     bool update(std::span<const Vec3> positions);
+    // Measures the primitives' sizes at `positions` (those of the last refit) and
+    // returns degradation().
+    double measureDegradation(std::span<const Vec3> positions);
 
     // How much the refitted tree has grown beyond what the primitives themselves
     // have: (Σ node radii / Σ at the last build) / (Σ primitive sizes / Σ at the
     // last build), a primitive's size being its longest edge. Deformation that the
     // primitives share (stretch, bend, scaling) cancels; what remains is the
-    // partition no longer matching the shape. Costs nothing extra: refit() sums both.
+    // partition no longer matching the shape. As of the last measurement
+    // (measureDegradation(), update()'s periodic check, rebuild()).
     double degradation() const;
     double nodeRadiusSum() const { return internalSum_ + leafSum_; }  // mm
     double internalRadiusSum() const { return internalSum_; }  // mm
@@ -68,6 +76,10 @@ private:
     std::vector<std::int32_t> first_;  // internal: first child; leaf: offset into order_
     std::vector<std::int32_t> count_;  // 0 for internal nodes, primitives for leaves
     std::vector<std::int32_t> order_;  // primitive indices grouped by leaf
+    // Distinct nodes of each leaf's primitives (a vessel face's nodes are shared by
+    // ~6 faces): leafNodes_[leafNodeFirst_[n] .. leafNodeFirst_[n + 1]) for node n.
+    std::vector<std::int32_t> leafNodeFirst_, leafNodes_;
+    int sinceCheck_ = 0;
     double internalSum_ = 0, leafSum_ = 0, primitiveSizeSum_ = 0, treeSum0_ = 0, primitiveSizeSum0_ = 0;
     int rebuilds_ = 0;
 };

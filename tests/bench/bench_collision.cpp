@@ -1,0 +1,202 @@
+// `microsim-cli bench collision [--json] [--steps N] [--brute-every N] [--variant 3k|10k|all]`
+//
+// Per step of a deforming two-vessel scene: refit time, each query's time and the
+// total, for the microsim sphere trees, FCL 0.7 (AABB and OBBRSS BVHs) and brute
+// force, on the same shapes. Every engine must report the same contact counts as
+// microsim on every step it runs (closest distances within 1e-6 mm); a mismatch
+// makes the benchmark exit with 1.
+#include "bench_collision_engine.h"
+#include "bench_registry.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTextStream>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace microsim::bench::collision {
+
+namespace {
+
+QString machineName()
+{
+    QFile f(QStringLiteral("/proc/cpuinfo"));
+    if (f.open(QIODevice::ReadOnly))
+        for (const QByteArray& line : f.readAll().split('\n'))
+            if (line.startsWith("model name")) return QString::fromUtf8(line.mid(line.indexOf(':') + 1)).trimmed();
+    return QStringLiteral("unknown");
+}
+
+double median(std::vector<double> v)
+{
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    const std::size_t m = v.size() / 2;
+    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+struct EngineRecord {
+    std::unique_ptr<Engine> engine;
+    int every = 1;  // runs on steps k with k % every == 0
+    std::vector<double> ms[PhaseCount];
+    std::vector<double> total, totalNoSwept;
+    long contacts[PhaseCount] = {};
+    int steps = 0;
+};
+
+struct VariantResult {
+    QString name;
+    int vesselNodes = 0, vesselTriangles = 0, threadSegments = 0, forcepsTriangles = 0;
+    std::vector<EngineRecord> engines;
+    int mismatches = 0;
+};
+
+VariantResult runVariant(const QString& name, const SceneSize& size, int steps, int bruteEvery, QTextStream& err)
+{
+    VariantResult out;
+    out.name = name;
+    Scene scene(size);
+    out.vesselNodes = static_cast<int>(scene.restA.size());
+    out.vesselTriangles = static_cast<int>(scene.vesselTriangles.size());
+    out.threadSegments = size.threadSegments;
+    out.forcepsTriangles = static_cast<int>(scene.forcepsTriangles.size());
+    out.engines.push_back({makeMicrosimEngine(scene), 1, {}, {}, {}, {}, 0});
+    out.engines.push_back({makeFclAabbEngine(scene), 1, {}, {}, {}, {}, 0});
+    out.engines.push_back({makeFclObbrssEngine(scene), 1, {}, {}, {}, {}, 0});
+    out.engines.push_back({makeBruteForceEngine(scene), bruteEvery, {}, {}, {}, {}, 0});
+
+    using clock = std::chrono::steady_clock;
+    for (int k = 0; k < steps; ++k) {
+        scene.advance(k + 1);
+        long reference[PhaseCount] = {};
+        double referenceClosest = 0;
+        for (std::size_t e = 0; e < out.engines.size(); ++e) {
+            EngineRecord& r = out.engines[e];
+            if (k % r.every != 0) continue;
+            ++r.steps;
+            double total = 0, swept = 0;
+            for (int p = 0; p < PhaseCount; ++p) {
+                if (!r.engine->supports(p)) continue;
+                double closest = 0;
+                const auto t0 = clock::now();
+                const long n = r.engine->run(p, scene, closest);
+                const double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+                r.ms[p].push_back(ms);
+                r.contacts[p] += n;
+                total += ms;
+                if (p == Swept) swept = ms;
+                if (e == 0) {
+                    reference[p] = n;
+                    if (p == Closest) referenceClosest = closest;
+                } else if (n != reference[p] || (p == Closest && std::abs(closest - referenceClosest) > 1e-6)) {
+                    if (out.mismatches++ < 20)
+                        err << name << " step " << k << " " << phaseName(p) << ": " << r.engine->name() << " " << n
+                            << (p == Closest ? QStringLiteral(" (sum %1 mm)").arg(closest, 0, 'g', 12) : QString())
+                            << " vs microsim " << reference[p]
+                            << (p == Closest ? QStringLiteral(" (sum %1 mm)").arg(referenceClosest, 0, 'g', 12) : QString())
+                            << "\n";
+                }
+            }
+            r.total.push_back(total);
+            r.totalNoSwept.push_back(total - swept);
+        }
+    }
+    return out;
+}
+
+int run(const BenchArgs& args)
+{
+    int steps = 200, bruteEvery = 50;
+    QString variant = QStringLiteral("all");
+    QTextStream err(stderr);
+    for (int i = 0; i < args.args.size(); ++i) {
+        const QString& a = args.args[i];
+        const bool hasValue = i + 1 < args.args.size();
+        if (a == QLatin1String("--steps") && hasValue) steps = args.args[++i].toInt();
+        else if (a == QLatin1String("--brute-every") && hasValue) bruteEvery = args.args[++i].toInt();
+        else if (a == QLatin1String("--variant") && hasValue) variant = args.args[++i];
+        else {
+            err << "usage: microsim-cli bench collision [--json] [--steps N] [--brute-every N] [--variant 3k|10k|all]\n";
+            return 2;
+        }
+    }
+    if (steps < 1 || bruteEvery < 1 || !(variant == QLatin1String("3k") || variant == QLatin1String("10k") || variant == QLatin1String("all"))) {
+        err << "bench collision: --steps and --brute-every must be >= 1, --variant 3k, 10k or all\n";
+        return 2;
+    }
+
+    std::vector<VariantResult> results;
+    if (variant != QLatin1String("10k")) results.push_back(runVariant(QStringLiteral("3k"), SceneSize{}, steps, bruteEvery, err));
+    if (variant != QLatin1String("3k")) {
+        SceneSize big;
+        big.rings = 105;
+        big.nodesPerRing = 48;
+        results.push_back(runVariant(QStringLiteral("10k"), big, steps, bruteEvery, err));
+    }
+    int mismatches = 0;
+    for (const auto& v : results) mismatches += v.mismatches;
+
+    if (args.json) {
+        QJsonArray rows, variants;
+        for (const auto& v : results) {
+            variants.append(QJsonObject{{"variant", v.name}, {"vesselNodes", v.vesselNodes},
+                                        {"vesselTriangles", v.vesselTriangles}, {"threadSegments", v.threadSegments},
+                                        {"forcepsTriangles", v.forcepsTriangles}, {"mismatches", v.mismatches}});
+            for (const auto& r : v.engines) {
+                auto row = [&](const QString& phase, double ms, qint64 contacts) {
+                    QJsonObject o{{"variant", v.name}, {"engine", r.engine->name()}, {"phase", phase}, {"ms", ms}, {"steps", r.steps}};
+                    if (contacts >= 0) o.insert("contacts", contacts);
+                    rows.append(o);
+                };
+                for (int p = 0; p < PhaseCount; ++p)
+                    if (r.engine->supports(p)) row(QString::fromLatin1(phaseName(p)), median(r.ms[p]), p == Refit ? -1 : r.contacts[p]);
+                row(QStringLiteral("total"), median(r.total), -1);
+                row(QStringLiteral("total-without-swept"), median(r.totalNoSwept), -1);
+            }
+        }
+        const QJsonObject doc{{"benchmark", "collision"},
+                              {"machine", machineName()},
+                              {"steps", steps},
+                              {"bruteForceEvery", bruteEvery},
+                              {"stepSeconds", Scene::dt},
+                              {"variants", variants},
+                              {"mismatches", mismatches},
+                              {"rows", rows}};
+        std::fputs(QJsonDocument(doc).toJson(QJsonDocument::Indented).constData(), stdout);
+    } else {
+        QTextStream out(stdout);
+        out << "collision benchmark on " << machineName() << ", " << steps << " steps of " << Scene::dt * 1e3
+            << " ms; brute force every " << bruteEvery << " steps; medians in ms per step\n";
+        for (const auto& v : results) {
+            out << "\nvariant " << v.name << ": 2 vessels x " << v.vesselNodes << " nodes / " << v.vesselTriangles
+                << " triangles, thread " << v.threadSegments << " segments, 2 forceps x " << v.forcepsTriangles
+                << " triangles\n";
+            out << QStringLiteral("%1").arg("phase", -22);
+            for (const auto& r : v.engines) out << QStringLiteral("%1").arg(r.engine->name(), 13);
+            out << QStringLiteral("%1\n").arg("contacts", 12);
+            for (int p = 0; p < PhaseCount; ++p) {
+                out << QStringLiteral("%1").arg(phaseName(p), -22);
+                for (const auto& r : v.engines)
+                    out << (r.engine->supports(p) ? QStringLiteral("%1").arg(median(r.ms[p]), 13, 'f', 4) : QStringLiteral("%1").arg("n/a", 13));
+                out << QStringLiteral("%1\n").arg(p == Refit ? QString("-") : QString::number(v.engines[0].contacts[p]), 12);
+            }
+            out << QStringLiteral("%1").arg("total", -22);
+            for (const auto& r : v.engines) out << QStringLiteral("%1").arg(median(r.total), 13, 'f', 4);
+            out << "\n" << QStringLiteral("%1").arg("total-without-swept", -22);
+            for (const auto& r : v.engines) out << QStringLiteral("%1").arg(median(r.totalNoSwept), 13, 'f', 4);
+            out << "\nmismatches: " << v.mismatches << "\n";
+        }
+    }
+    if (mismatches > 0) err << "bench collision: " << mismatches << " contact-count mismatches between engines\n";
+    return mismatches > 0 ? 1 : 0;
+}
+
+const BenchRegistration reg{{"collision", "sphere trees vs FCL 0.7 vs brute force on deforming vessels", &run}};
+
+}  // namespace
+}  // namespace microsim::bench::collision
