@@ -3,8 +3,9 @@
 // Per step of a deforming two-vessel scene: refit time, each query's time and the
 // total, for the microsim sphere trees, FCL 0.7 (AABB and OBBRSS BVHs) and brute
 // force, on the same shapes. Every engine must report the same contact counts as
-// microsim on every step it runs (closest distances within 1e-6 mm); a mismatch
-// makes the benchmark exit with 1.
+// microsim on every step it runs (closest distances within 1e-6 mm; FCL's counts
+// may differ only by contacts within kBand of the reach, which its GJK tolerance
+// cannot decide); a mismatch makes the benchmark exit with 1.
 #include "bench_collision_engine.h"
 #include "bench_registry.h"
 
@@ -54,6 +55,7 @@ struct VariantResult {
     int vesselNodes = 0, vesselTriangles = 0, threadSegments = 0, forcepsTriangles = 0;
     std::vector<EngineRecord> engines;
     int mismatches = 0;
+    int borderline = 0;  // FCL counts that differ only within kBand of the reach
 };
 
 VariantResult runVariant(const QString& name, const SceneSize& size, int steps, int bruteEvery, QTextStream& err)
@@ -73,7 +75,7 @@ VariantResult runVariant(const QString& name, const SceneSize& size, int steps, 
     using clock = std::chrono::steady_clock;
     for (int k = 0; k < steps; ++k) {
         scene.advance(k + 1);
-        long reference[PhaseCount] = {};
+        long reference[PhaseCount] = {}, bandLo[PhaseCount] = {}, bandHi[PhaseCount] = {};
         double referenceClosest = 0;
         for (std::size_t e = 0; e < out.engines.size(); ++e) {
             EngineRecord& r = out.engines[e];
@@ -93,14 +95,28 @@ VariantResult runVariant(const QString& name, const SceneSize& size, int steps, 
                 if (e == 0) {
                     reference[p] = n;
                     if (p == Closest) referenceClosest = closest;
-                } else if (n != reference[p] || (p == Closest && std::abs(closest - referenceClosest) > 1e-6)) {
-                    if (out.mismatches++ < 20)
-                        err << name << " step " << k << " " << phaseName(p) << ": " << r.engine->name() << " " << n
-                            << (p == Closest ? QStringLiteral(" (sum %1 mm)").arg(closest, 0, 'g', 12) : QString())
-                            << " vs microsim " << reference[p]
-                            << (p == Closest ? QStringLiteral(" (sum %1 mm)").arg(referenceClosest, 0, 'g', 12) : QString())
-                            << "\n";
+                    if (!r.engine->band(p, scene, bandLo[p], bandHi[p])) bandLo[p] = bandHi[p] = n;
+                    continue;
                 }
+                // Brute force runs the same exact primitives: it must agree to the
+                // contact. FCL may differ only on contacts within kBand of the reach.
+                const bool fcl = r.every == 1;
+                bool ok = n == reference[p];
+                if (!ok && fcl && n >= bandLo[p] && n <= bandHi[p]) {
+                    ok = true;
+                    ++out.borderline;
+                    if (out.borderline <= 20)
+                        err << name << " step " << k << " " << phaseName(p) << ": " << r.engine->name() << " " << n
+                            << " vs microsim " << reference[p] << ", within the " << kBand << " mm band ["
+                            << bandLo[p] << ", " << bandHi[p] << "]\n";
+                }
+                if (p == Closest && std::abs(closest - referenceClosest) > 1e-6) ok = false;
+                if (!ok && out.mismatches++ < 20)
+                    err << name << " step " << k << " " << phaseName(p) << ": " << r.engine->name() << " " << n
+                        << (p == Closest ? QStringLiteral(" (sum %1 mm)").arg(closest, 0, 'g', 12) : QString())
+                        << " vs microsim " << reference[p]
+                        << (p == Closest ? QStringLiteral(" (sum %1 mm)").arg(referenceClosest, 0, 'g', 12) : QString())
+                        << "\n";
             }
             r.total.push_back(total);
             r.totalNoSwept.push_back(total - swept);
@@ -146,7 +162,8 @@ int run(const BenchArgs& args)
         for (const auto& v : results) {
             variants.append(QJsonObject{{"variant", v.name}, {"vesselNodes", v.vesselNodes},
                                         {"vesselTriangles", v.vesselTriangles}, {"threadSegments", v.threadSegments},
-                                        {"forcepsTriangles", v.forcepsTriangles}, {"mismatches", v.mismatches}});
+                                        {"forcepsTriangles", v.forcepsTriangles}, {"mismatches", v.mismatches},
+                                        {"borderline", v.borderline}});
             for (const auto& r : v.engines) {
                 auto row = [&](const QString& phase, double ms, qint64 contacts) {
                     QJsonObject o{{"variant", v.name}, {"engine", r.engine->name()}, {"phase", phase}, {"ms", ms}, {"steps", r.steps}};
@@ -189,7 +206,7 @@ int run(const BenchArgs& args)
             for (const auto& r : v.engines) out << QStringLiteral("%1").arg(median(r.total), 13, 'f', 4);
             out << "\n" << QStringLiteral("%1").arg("total-without-swept", -22);
             for (const auto& r : v.engines) out << QStringLiteral("%1").arg(median(r.totalNoSwept), 13, 'f', 4);
-            out << "\nmismatches: " << v.mismatches << "\n";
+            out << "\nmismatches: " << v.mismatches << ", FCL differences within " << kBand << " mm of the reach: " << v.borderline << "\n";
         }
     }
     if (mismatches > 0) err << "bench collision: " << mismatches << " contact-count mismatches between engines\n";

@@ -30,7 +30,19 @@ public:
     // Runs one phase on the scene's current shapes and returns its contact count
     // (Closest: the number of distances found; `closest` receives their sum, mm).
     virtual long run(int phase, const Scene& scene, double& closest) = 0;
+    // The range of counts an engine with a distance tolerance of kBand mm could
+    // report on this phase's shapes (untimed, after run): [contacts deeper than
+    // kBand, contacts with the reach grown by kBand]. False when the phase has none.
+    virtual bool band(int phase, const Scene& scene, long& lo, long& hi)
+    {
+        (void)phase, (void)scene, (void)lo, (void)hi;
+        return false;
+    }
 };
+
+// FCL decides capsule and sphere contacts with GJK/MPR to a tolerance of 1e-6
+// (libccd's default), so contacts within that of the reach may go either way.
+constexpr double kBand = 1e-6;  // mm
 
 std::unique_ptr<Engine> makeMicrosimEngine(const Scene& scene);
 std::unique_ptr<Engine> makeBruteForceEngine(const Scene& scene);

@@ -106,8 +106,43 @@ public:
         return 0;
     }
 
+    bool band(int phase, const Scene& s, long& lo, long& hi) override
+    {
+        if (phase != Grasp && phase != ThreadSelf && phase != ThreadVessel && phase != ThreadJaw) return false;
+        std::vector<PairHit> exact = pairHits_;
+        lo = 0;
+        if (phase == Grasp) {
+            for (const auto& h : sphereHits_) lo += h.depth > kBand;
+            std::vector<PrimitiveHit> grown;
+            const SphereTree* vessels[2] = {&vesselA_, &vesselB_};
+            const std::span<const Vec3> vpos[2] = {s.posA, s.posB};
+            for (int f = 0; f < 2; ++f)
+                for (int v = 0; v < 2; ++v) querySphere(*vessels[v], vpos[v], {s.tip[f], Scene::graspRadius + kBand}, grown);
+            hi = static_cast<long>(grown.size());
+            return true;
+        }
+        for (const auto& h : exact) lo += h.depth > (phase == ThreadSelf ? 2 : 1) * kBand;
+        if (!grownThread_) {
+            grownThread_ = std::make_unique<SphereTree>(
+                polylineCapsules(static_cast<int>(s.thread.size()), Scene::threadRadius + kBand), s.thread, threadTreeDef());
+        }
+        grownThread_->refit(s.thread);
+        std::vector<PairHit> grown;
+        if (phase == ThreadSelf) querySelf(*grownThread_, s.thread, grown);
+        else if (phase == ThreadVessel) {
+            queryPairs(*grownThread_, s.thread, vesselA_, s.posA, grown);
+            queryPairs(*grownThread_, s.thread, vesselB_, s.posB, grown);
+        } else {
+            queryPairs(*grownThread_, s.thread, forceps0_, s.forceps[0], grown);
+            queryPairs(*grownThread_, s.thread, forceps1_, s.forceps[1], grown);
+        }
+        hi = static_cast<long>(grown.size());
+        return true;
+    }
+
 private:
     SphereTree vesselA_, vesselB_, thread_, forceps0_, forceps1_;
+    std::unique_ptr<SphereTree> grownThread_;
     std::vector<PrimitiveHit> sphereHits_;
     std::vector<SegmentHit> segmentHits_;
     std::vector<SweptHit> sweptHits_;
