@@ -168,6 +168,13 @@ bool pairHit(const PrimitiveList& a, int ia, std::span<const Vec3> posA, const P
     return true;
 }
 
+PrimitiveBox primitiveBox(const PrimitiveList& prims, int i, std::span<const Vec3> pos)
+{
+    const auto& n = prims.nodes[i];
+    const Vec3 &x0 = pos[n[0]], &x1 = pos[n[1]], &x2 = pos[n[2]];
+    return {x0.cwiseMin(x1).cwiseMin(x2), x0.cwiseMax(x1).cwiseMax(x2)};
+}
+
 bool sharesNode(const PrimitiveList& prims, int i, int j)
 {
     const auto& a = prims.nodes[i];

@@ -15,6 +15,16 @@ bool segmentHit(const PrimitiveList& prims, int i, std::span<const Vec3> pos, co
                 SegmentHit& hit);
 bool pairHit(const PrimitiveList& a, int ia, std::span<const Vec3> posA, const PrimitiveList& b, int ib,
              std::span<const Vec3> posB, PairHit& hit);
+// Box of a primitive's nodes, for the cheap reject ahead of the exact tests.
+struct PrimitiveBox {
+    Vec3 lo, hi;
+};
+PrimitiveBox primitiveBox(const PrimitiveList& prims, int i, std::span<const Vec3> pos);
+inline bool boxesApart(const PrimitiveBox& a, const PrimitiveBox& b, double reach)
+{
+    return ((b.lo - a.hi).array() > reach).any() || ((a.lo - b.hi).array() > reach).any();
+}
+
 bool sharesNode(const PrimitiveList& prims, int i, int j);
 bool sweptHit(const PrimitiveList& prims, int i, std::span<const Vec3> previous, std::span<const Vec3> pos,
               const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1, SweptHit& hit);

@@ -31,6 +31,20 @@ Sphere boundingSphere(const Vec3* pts, int n)
     return {c, std::sqrt(r2) * (1 + 1e-12) + 1e-12};
 }
 
+// False when `node` is a leaf of exactly one capsule whose inflated segment cannot
+// reach sphere s; true otherwise (the caller then tests on).
+bool capsuleReaches(const SphereTree& t, int node, std::span<const Vec3> pos, const Sphere& s)
+{
+    if (t.primitives().kind != PrimitiveKind::Capsule) return true;
+    const auto prims = t.leafPrimitives(node);
+    if (prims.size() != 1) return true;
+    const auto& n = t.primitives().nodes[prims[0]];
+    const Vec3 &p0 = pos[n[0]], &p1 = pos[n[1]];
+    const Vec3 q = p0 + closestOnSegment(s.center, p0, p1) * (p1 - p0);
+    const double reach = s.radius + t.primitives().radius_mm;
+    return (q - s.center).squaredNorm() <= reach * reach * (1 + 1e-12) + 1e-24;
+}
+
 // Visit every leaf whose sphere passes `test`, calling `leaf(primitive)` for each primitive.
 template <class Test, class Leaf>
 void descend(const SphereTree& tree, Test&& test, Leaf&& leaf)
@@ -93,17 +107,30 @@ void queryPairs(const SphereTree& a, std::span<const Vec3> positionsA, const Sph
     int top = 0;
     stack[top++] = {0, 0};
     PairHit hit;
+    const double reach = a.primitives().radius_mm + b.primitives().radius_mm;
     while (top > 0) {
         const P q = stack[--top];
         const Sphere& sa = a.sphere(q.i);
         const Sphere& sb = b.sphere(q.j);
         if (!overlaps(sa, sb.center, sb.radius)) continue;
         const bool la = a.isLeaf(q.i), lb = b.isLeaf(q.j);
+        // A leaf holding one thread segment: its sphere is loose around a slender
+        // capsule, the segment's own distance to the other sphere is not.
+        if (la && !capsuleReaches(a, q.i, positionsA, sb)) continue;
+        if (lb && !capsuleReaches(b, q.j, positionsB, sa)) continue;
         if (la && lb) {
-            for (const auto pa : a.leafPrimitives(q.i))
-                for (const auto pb : b.leafPrimitives(q.j))
-                    if (detail::pairHit(a.primitives(), pa, positionsA, b.primitives(), pb, positionsB, hit))
+            // Boxes once per leaf primitive, not once per pair.
+            const auto ap = a.leafPrimitives(q.i);
+            const auto bp = b.leafPrimitives(q.j);
+            detail::PrimitiveBox boxA[8];
+            for (std::size_t x = 0; x < ap.size(); ++x) boxA[x] = detail::primitiveBox(a.primitives(), ap[x], positionsA);
+            for (const auto pb : bp) {
+                const detail::PrimitiveBox boxB = detail::primitiveBox(b.primitives(), pb, positionsB);
+                for (std::size_t x = 0; x < ap.size(); ++x)
+                    if (!detail::boxesApart(boxA[x], boxB, reach)
+                        && detail::pairHit(a.primitives(), ap[x], positionsA, b.primitives(), pb, positionsB, hit))
                         out.push_back(hit);
+            }
         } else if (lb || (!la && sa.radius >= sb.radius)) {
             stack[top++] = {a.firstChild(q.i), q.j};
             stack[top++] = {a.firstChild(q.i) + 1, q.j};
