@@ -32,7 +32,14 @@ private:
 
 namespace {
 
-constexpr int kCases = 150;  // deformations per query kind; several probes each
+// Unoptimised (dev preset) builds run Eigen ~20x slower: a fifth of the cases keeps
+// them within the test timeout; ci and asan (-O2, -O1) run them all.
+#ifdef __OPTIMIZE__
+constexpr int kScale = 1;
+#else
+constexpr int kScale = 5;
+#endif
+constexpr int kCases = 150 / kScale;  // deformations per query kind; several probes each
 const Vec3 kLo{-6.2, -0.8, -0.8}, kHi{0.2, 0.8, 0.8};
 
 bool samePair(const PairHit& x, const PairHit& y)
@@ -107,7 +114,7 @@ void TstCollisionQueries::sphereMatchesBruteForce()
             }
         }
     }
-    QVERIFY2(total > 10000, qPrintable(QString::number(total)));  // the probes really hit
+    QVERIFY2(total > 10000 / kScale, qPrintable(QString::number(total)));  // the probes really hit
 }
 
 void TstCollisionQueries::segmentMatchesBruteForce()
@@ -138,7 +145,7 @@ void TstCollisionQueries::segmentMatchesBruteForce()
             total += static_cast<long>(a.size());
         }
     }
-    QVERIFY2(total > 3000, qPrintable(QString::number(total)));
+    QVERIFY2(total > 3000 / kScale, qPrintable(QString::number(total)));
 }
 
 void TstCollisionQueries::pairsMatchBruteForce()
@@ -151,7 +158,7 @@ void TstCollisionQueries::pairsMatchBruteForce()
     std::vector<Vec3> tool = forceps_.rest;
     SphereTree jaws(trianglePrimitives(forceps_.triangles, 0.0), tool);
     long counts[3] = {0, 0, 0};
-    for (int c = 0; c < 100; ++c) {
+    for (int c = 0; c < 100 / kScale; ++c) {
         const auto pos = deform(rest, randomField(rng, kLo, kHi, 1.0), rng, 0.02);
         const Eigen::Isometry3d pose = randomPose(rng);
         tool = placed(forceps_, pose);
@@ -178,7 +185,7 @@ void TstCollisionQueries::pairsMatchBruteForce()
             counts[k] += static_cast<long>(a.size());
         }
     }
-    for (long n : counts) QVERIFY2(n > 500, qPrintable(QString::number(n)));
+    for (long n : counts) QVERIFY2(n > 500 / kScale, qPrintable(QString::number(n)));
 }
 
 void TstCollisionQueries::selfMatchesBruteForce()
@@ -222,8 +229,8 @@ void TstCollisionQueries::selfMatchesBruteForce()
             vesselTotal += static_cast<long>(va.size());
         }
     }
-    QVERIFY2(total > 1000, qPrintable(QString::number(total)));
-    QVERIFY2(vesselTotal > 100, qPrintable(QString::number(vesselTotal)));
+    QVERIFY2(total > 1000 / kScale, qPrintable(QString::number(total)));
+    QVERIFY2(vesselTotal > 100 / kScale, qPrintable(QString::number(vesselTotal)));
 }
 
 void TstCollisionQueries::closestMatchesBruteForce()
@@ -258,7 +265,7 @@ void TstCollisionQueries::closestMatchesBruteForce()
             }
         }
     }
-    QVERIFY(limited > 100);  // the maxDistance cut-off is exercised
+    QVERIFY(limited > 100 / kScale);  // the maxDistance cut-off is exercised
 }
 
 void TstCollisionQueries::sweptMatchesBruteForce()
@@ -296,7 +303,7 @@ void TstCollisionQueries::sweptMatchesBruteForce()
             total += static_cast<long>(a.size());
         }
     }
-    QVERIFY2(total > 1000, qPrintable(QString::number(total)));
+    QVERIFY2(total > 1000 / kScale, qPrintable(QString::number(total)));
     QVERIFY(entering > total / 4 && entering < 3 * total / 4);  // both directions occur
 }
 
