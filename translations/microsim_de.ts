@@ -2,6 +2,45 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>QObject</name>
+    <message>
+        <source>MicroSim — Damaged database</source>
+        <translation>MicroSim — Beschädigte Datenbank</translation>
+    </message>
+    <message>
+        <source>The database %1 failed its integrity check. It has not been changed.</source>
+        <translation>Die Datenbank %1 hat die Integritätsprüfung nicht bestanden. Sie wurde nicht verändert.</translation>
+    </message>
+    <message>
+        <source>The newest backup is %1 (%2). Restoring it keeps the damaged file beside it.</source>
+        <translation>Die neueste Sicherung ist %1 (%2). Beim Wiederherstellen bleibt die beschädigte Datei daneben erhalten.</translation>
+    </message>
+    <message>
+        <source>Restore newest backup</source>
+        <translation>Neueste Sicherung wiederherstellen</translation>
+    </message>
+    <message>
+        <source>No backup was found. Ask your administrator for help.</source>
+        <translation>Es wurde keine Sicherung gefunden. Wenden Sie sich an Ihren Administrator.</translation>
+    </message>
+    <message>
+        <source>Quit</source>
+        <translation>Beenden</translation>
+    </message>
+    <message>
+        <source>MicroSim</source>
+        <translation>MicroSim</translation>
+    </message>
+    <message>
+        <source>The backup was restored. The damaged file was kept as %1.</source>
+        <translation>Die Sicherung wurde wiederhergestellt. Die beschädigte Datei wurde als %1 aufbewahrt.</translation>
+    </message>
+    <message>
+        <source>The backup could not be restored: %1</source>
+        <translation>Die Sicherung konnte nicht wiederhergestellt werden: %1</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>MicroSim</source>
@@ -261,6 +300,15 @@
         <source>Unknown user name or wrong password.</source>
         <translation>Unbekannter Benutzername oder falsches Passwort.</translation>
     </message>
+    <message numerus="yes">
+        <source>Too many failed attempts. Try again in %n second(s).</source>
+        <translation>
+            <numerusform>Zu viele Fehlversuche. Versuchen Sie es in %n Sekunde erneut.</numerusform><numerusform>Zu viele Fehlversuche. Versuchen Sie es in %n Sekunden erneut.</numerusform></translation>
+    </message>
+    <message>
+        <source>This account has been deactivated. Ask an administrator.</source>
+        <translation>Dieses Konto wurde deaktiviert. Wenden Sie sich an einen Administrator.</translation>
+    </message>
 </context>
 <context>
     <name>ui::MainWindow</name>
@@ -311,7 +359,7 @@ Ein Simulator für das Training mikrovaskulärer Anastomosen.</translation>
         <translation>Diese Lektion kann nicht geöffnet werden: %1</translation>
     </message>
     <message>
-        <source>This lesson&apos;s scene is invalid: %1</source>
+        <source>This lesson's scene is invalid: %1</source>
         <translation>Die Szene dieser Lektion ist ungültig: %1</translation>
     </message>
 </context>

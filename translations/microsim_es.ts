@@ -2,6 +2,45 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="es_ES">
 <context>
+    <name>QObject</name>
+    <message>
+        <source>MicroSim — Damaged database</source>
+        <translation>MicroSim — Base de datos dañada</translation>
+    </message>
+    <message>
+        <source>The database %1 failed its integrity check. It has not been changed.</source>
+        <translation>La base de datos %1 no superó la comprobación de integridad. No se ha modificado.</translation>
+    </message>
+    <message>
+        <source>The newest backup is %1 (%2). Restoring it keeps the damaged file beside it.</source>
+        <translation>La copia de seguridad más reciente es %1 (%2). Al restaurarla se conserva el archivo dañado a su lado.</translation>
+    </message>
+    <message>
+        <source>Restore newest backup</source>
+        <translation>Restaurar la copia más reciente</translation>
+    </message>
+    <message>
+        <source>No backup was found. Ask your administrator for help.</source>
+        <translation>No se encontró ninguna copia de seguridad. Pida ayuda a su administrador.</translation>
+    </message>
+    <message>
+        <source>Quit</source>
+        <translation>Salir</translation>
+    </message>
+    <message>
+        <source>MicroSim</source>
+        <translation>MicroSim</translation>
+    </message>
+    <message>
+        <source>The backup was restored. The damaged file was kept as %1.</source>
+        <translation>Se restauró la copia de seguridad. El archivo dañado se conservó como %1.</translation>
+    </message>
+    <message>
+        <source>The backup could not be restored: %1</source>
+        <translation>No se pudo restaurar la copia de seguridad: %1</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>MicroSim</source>
@@ -261,6 +300,15 @@
         <source>Unknown user name or wrong password.</source>
         <translation>Nombre de usuario desconocido o contraseña incorrecta.</translation>
     </message>
+    <message numerus="yes">
+        <source>Too many failed attempts. Try again in %n second(s).</source>
+        <translation>
+            <numerusform>Demasiados intentos fallidos. Vuelva a intentarlo en %n segundo.</numerusform><numerusform>Demasiados intentos fallidos. Vuelva a intentarlo en %n segundos.</numerusform></translation>
+    </message>
+    <message>
+        <source>This account has been deactivated. Ask an administrator.</source>
+        <translation>Esta cuenta ha sido desactivada. Consulte a un administrador.</translation>
+    </message>
 </context>
 <context>
     <name>ui::MainWindow</name>
@@ -311,7 +359,7 @@ Un simulador para el entrenamiento en anastomosis microvascular.</translation>
         <translation>No se puede abrir esta lección: %1</translation>
     </message>
     <message>
-        <source>This lesson&apos;s scene is invalid: %1</source>
+        <source>This lesson's scene is invalid: %1</source>
         <translation>La escena de esta lección no es válida: %1</translation>
     </message>
 </context>
