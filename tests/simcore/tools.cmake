@@ -1,0 +1,1 @@
+microsim_add_test(tst_tools SOURCES tst_tools.cpp LIBS simcore LABEL simcore)
