@@ -127,7 +127,7 @@ void IgtlSource::run(std::stop_token st)
         s.instrument = ins;
         s.pose = p;
         s.jaw = jaw[k];
-        emit(s);
+        publishSample(s);
         advanceHorizon(s.time_s);
     };
 
@@ -231,7 +231,7 @@ void IgtlSource::run(std::stop_token st)
             s.pose = lastPose[static_cast<std::size_t>(i)];
             s.jaw = jaw[static_cast<std::size_t>(i)];
             s.valid = false;
-            emit(s);
+            publishSample(s);
             advanceHorizon(s.time_s);
         }
         if (!st.stop_requested()) std::this_thread::sleep_for(std::chrono::duration<double>(def_.reconnectInterval_s));

@@ -66,7 +66,7 @@ void MouseKeyboardSource::run(std::stop_token st)
             s.instrument = static_cast<Instrument>(i);
             s.pose = poses[static_cast<std::size_t>(i)];
             s.jaw = jaws[static_cast<std::size_t>(i)];
-            emit(s);
+            publishSample(s);
         }
         advanceHorizon(t);
         next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(period_s_));

@@ -33,7 +33,7 @@ void RecordedSource::start(SourceClock clock)
                 continue;
             }
             // Emit every sample of this timestamp before moving the horizon past it.
-            while (i < samples_.size() && samples_[i].time_s == t) emit(samples_[i++]);
+            while (i < samples_.size() && samples_[i].time_s == t) publishSample(samples_[i++]);
             advanceHorizon(i < samples_.size() ? std::nextafter(samples_[i].time_s, -1.0) : std::numeric_limits<double>::infinity());
         }
         markStopped();

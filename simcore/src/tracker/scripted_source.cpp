@@ -34,7 +34,7 @@ void ScriptedSource::start(SourceClock clock)
                 std::this_thread::sleep_for(std::chrono::microseconds(500));
                 continue;
             }
-            for (const auto& s : def_.instruments) emit(evaluate(s, def_.interpolation, t));
+            for (const auto& s : def_.instruments) publishSample(evaluate(s, def_.interpolation, t));
             advanceHorizon(t);
             ++n;
         }

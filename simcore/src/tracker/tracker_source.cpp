@@ -34,7 +34,7 @@ double TrackerSource::waitForHorizon(double t)
     return horizon_.load(std::memory_order_acquire);
 }
 
-void TrackerSource::emit(TrackerSample s)
+void TrackerSource::publishSample(TrackerSample s)
 {
     TrackerSample p = processor_.process(s);
     std::lock_guard lock(mutex_);

@@ -57,7 +57,7 @@ public:
 
 protected:
     // For the source's thread.
-    void emit(TrackerSample s);
+    void publishSample(TrackerSample s);
     void advanceHorizon(double t);
     void markStopped();
     void clearStopped();

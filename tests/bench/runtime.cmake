@@ -1,0 +1,1 @@
+target_sources(microsim_bench PRIVATE ${CMAKE_CURRENT_LIST_DIR}/bench_runtime.cpp)
