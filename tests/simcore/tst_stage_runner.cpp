@@ -5,7 +5,12 @@
 #include <QtTest>
 
 #include <cmath>
+#include <csignal>
+#include <cstdio>
 #include <memory>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace simcore;
 
@@ -92,6 +97,7 @@ private slots:
     void orderMattersOnlyThroughPreviousOutputs();
     void onlyAddedStagesRun();
     void stageExceptionEndsTheRun();
+    void contractViolationsAbortInDebug();
 };
 
 void TstStageRunner::lockstepAndThreadedAreBitIdentical_data()
@@ -179,6 +185,43 @@ void TstStageRunner::stageExceptionEndsTheRun()
         }));
         QCOMPARE(steps, 5);
     }
+}
+
+namespace {
+// Runs f in a child process; true when the child died of SIGABRT.
+template <class F>
+bool aborts(F f)
+{
+    const pid_t pid = fork();
+    if (pid == 0) {
+        std::fclose(stderr);  // the contract message is expected; keep the log clean
+        f();
+        _exit(0);
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return WIFSIGNALED(status) && WTERMSIG(status) == SIGABRT;
+}
+}  // namespace
+
+void TstStageRunner::contractViolationsAbortInDebug()
+{
+#if defined(NDEBUG)
+    QSKIP("the threading contract is checked in builds with assertions only");
+#elif defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+    QSKIP("fork in a sanitized multi-threaded process");
+#else
+    StepPhase phase;
+    DoubleBuffered<int> out(&phase, 0);
+    // Writing a stage output outside a step, flipping or reading from outside during one.
+    QVERIFY(aborts([&] { out.current() = 1; }));
+    phase.beginStep();
+    QVERIFY(aborts([&] { out.flip(); }));
+    QVERIFY(aborts([&] { (void)out.latest(); }));
+    QVERIFY(!aborts([&] { out.current() = 2; (void)out.previous(); }));
+    phase.endStep();
+    QVERIFY(!aborts([&] { out.flip(); (void)out.latest(); }));
+#endif
 }
 
 QTEST_GUILESS_MAIN(TstStageRunner)
