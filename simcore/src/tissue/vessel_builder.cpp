@@ -1,12 +1,26 @@
 #include <simcore/definition_error.h>
 #include <simcore/tissue/vessel_builder.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace simcore {
 
 VesselDef defaultVesselDef() { return VesselDef{}; }
+
+VesselDef vesselPreset(int approxNodes)
+{
+    VesselDef d;
+    // 2 N R = n with R - 1 = L / s and s = 2 pi r_mid / N: 2 N (1 + L N / (2 pi r_mid)) = n.
+    const double rMid = d.outerRadius_mm - 0.5 * d.wallThickness_mm;
+    const double c = d.length_mm / (2.0 * std::numbers::pi * rMid);
+    const double n = std::max(approxNodes, 24);
+    const double N = (-1.0 + std::sqrt(1.0 + 2.0 * c * n)) / (2.0 * c);
+    d.nodesPerRing = std::max(6, static_cast<int>(std::lround(N)));
+    d.rings = std::max(3, static_cast<int>(std::lround(n / (2.0 * d.nodesPerRing))));
+    return d;
+}
 
 namespace {
 
@@ -25,6 +39,8 @@ void check(const VesselDef& d)
     need(d.density_g_per_mm3 > 0, "density_g_per_mm3", "must be positive");
     need(d.youngsModulus_MPa > 0, "youngsModulus_MPa", "must be positive");
     need(d.axis.norm() > 1e-9, "axis", "must be a non-zero direction");
+    need(d.stiffnessGradient > -1.0, "stiffnessGradient", "must be > -1 (stiffness stays positive)");
+    need(d.damping_per_s >= 0, "damping_per_s", "must be >= 0");
 }
 
 }  // namespace
@@ -68,17 +84,27 @@ BuiltVessel buildVessel(const VesselDef& d)
             if (d.clampEnd) m.fixed[out.layout.node(hull, R - 1, k)] = 1;
         }
 
-    // Stiffness from Young's modulus: the 2N axial links of one ring gap act in
-    // parallel, the R-1 gaps in series, so k_axial = E·A / (2N·h) gives the
-    // vessel's axial stiffness E·A/L from the axial links alone. Circumferential
-    // and radial links get the same modulus over their own tributary area.
+    // Stiffness from Young's modulus (VesselDef::youngsModulus_MPa, 1 MPa for
+    // arterial wall at small strain). Along the axis the 2N axial links of a ring gap
+    // act in parallel with its 4N in-hull shear diagonals, which add k_s cos^2(theta)
+    // each (theta: diagonal to axis); the R-1 gaps act in series. Choosing
+    //   k_axial (1 + 2 (k_s / k_axial) <cos^2 theta>) = E A / (2 N h)
+    // makes the vessel's axial stiffness E·A/L (checked by tst_tissue_vessel_stiffness).
+    // Circumferential and radial links get the same modulus over their own
+    // tributary area; shear links a quarter of the axial stiffness.
     const double E = d.youngsModulus_MPa * 1e6;  // N/mm^2 -> g/(mm·s^2)
     const double area = std::numbers::pi * (ro * ro - ri * ri);
-    const double kAxial = E * area / (2.0 * N * h);
+    const double shearRatio = 0.25;
+    double cos2 = 0.0;
+    for (double rad : {ro, ri}) {
+        const double chord = 2.0 * rad * std::sin(std::numbers::pi / N);
+        cos2 += 0.5 * h * h / (h * h + chord * chord);
+    }
+    const double kAxial = E * area / (2.0 * N * h) / (1.0 + 2.0 * shearRatio * cos2);
     const double circSpacing = 2.0 * std::numbers::pi * (0.5 * (ro + ri)) / N;
     const double kCirc = E * (0.5 * d.wallThickness_mm * h) / circSpacing;
     const double kRadial = E * (circSpacing * h) / d.wallThickness_mm;
-    const double kShear = 0.25 * kAxial;
+    const double kShear = shearRatio * kAxial;
     enum Law : std::uint16_t { Circ, Axial, Shear, Radial };
     auto law = [&](double k, const char* name) {
         StiffnessLaw l;
@@ -94,7 +120,9 @@ BuiltVessel buildVessel(const VesselDef& d)
         m.links.push_back({i, j});
         m.restLengths.push_back((m.restPositions[i] - m.restPositions[j]).norm());
         m.linkLaw.push_back(l);
-        m.linkScale.push_back(1.0);
+        // Non-homogeneous wall: scale by the link's mean axial position.
+        const double ringPos = 0.5 * ((i / N) % R + (j / N) % R) / (R - 1);
+        m.linkScale.push_back(1.0 + d.stiffnessGradient * ringPos);
     };
     const auto& L = out.layout;
     for (int hull = 0; hull < 2; ++hull)

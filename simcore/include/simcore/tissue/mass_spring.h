@@ -53,9 +53,23 @@ struct MassSpringTemplate {
 struct MassSpringState {
     std::vector<Vec3> positions;   // mm
     std::vector<Vec3> velocities;  // mm/s
+    // Per node: 1 while a tool holds the node; its position is then set by the caller
+    // before each step and the solvers leave it alone (like MassSpringTemplate::fixed).
+    std::vector<std::uint8_t> held;
+    // Per link: 1 once the link has torn (it no longer exerts force). Instance state,
+    // so the template stays shared and immutable.
+    std::vector<std::uint8_t> broken;
+    // Per link: 1 while the link is above its law's damageStrain; the over-strain
+    // event is reported when this flips from 0 to 1.
+    std::vector<std::uint8_t> overStrained;
+
+    bool constrained(const MassSpringTemplate& mesh, std::size_t node) const
+    {
+        return mesh.fixed[node] != 0 || held[node] != 0;
+    }
 };
 
-// Instance state at rest, zero velocity.
+// Instance state at rest, zero velocity, nothing held or broken.
 MassSpringState restState(const MassSpringTemplate& mesh);
 
 // Refuses degenerate meshes with a DefinitionError naming the first bad element:

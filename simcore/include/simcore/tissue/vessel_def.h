@@ -17,6 +17,9 @@ struct VesselDef {
     double youngsModulus_MPa = 1.0;
     double stiffening = 5.0;           // exponential strain stiffening b (dimensionless)
     double damping_per_s = 50.0;       // node damping as a multiple of node mass, 1/s
+    // Non-homogeneous wall: link stiffness scales linearly from 1 at the first ring
+    // to 1 + stiffnessGradient at the last (e.g. a wall stiffer towards the clamp: < 0).
+    double stiffnessGradient = 0.0;    // dimensionless
     bool clampStart = true;            // ring at the axial start is clamped
     bool clampEnd = false;             // ring at the axial end (the cut) is clamped
     Vec3 origin{-6.0, 0.0, 0.0};       // centre of the first ring, mm (scene frame)
@@ -25,5 +28,10 @@ struct VesselDef {
 
 // A sensible default: a 1 mm artery end reaching the anastomosis gap at x = 0.
 VesselDef defaultVesselDef();
+
+// The default vessel resolved to about approxNodes nodes (2 hulls x rings x
+// nodesPerRing), ring spacing close to the circumferential node spacing.
+// The benchmark presets are 1000, 3000, 10000 and 30000.
+VesselDef vesselPreset(int approxNodes);
 
 }  // namespace simcore

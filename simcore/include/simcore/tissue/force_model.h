@@ -1,0 +1,81 @@
+#pragma once
+// Link forces, energies and stiffness of a mass-spring template, evaluated on an
+// instance's positions. Precomputes the per-link law parameters so hot loops walk
+// flat arrays.
+#include <simcore/tissue/mass_spring.h>
+#include <simcore/tissue/tissue_events.h>
+
+#include <Eigen/SparseCore>
+
+#include <vector>
+
+namespace simcore {
+
+// Tension T(l) (positive when stretched, uN) and its derivative dT/dl (uN/mm) of one link.
+struct LinkTension {
+    double tension = 0.0;
+    double slope = 0.0;
+};
+
+class ForceModel {
+public:
+    ForceModel(const MassSpringTemplate& mesh, const Vec3& gravity_mm_per_s2);
+
+    const MassSpringTemplate& mesh() const { return *mesh_; }
+    const Vec3& gravity() const { return gravity_; }
+    std::size_t nodeCount() const { return mesh_->nodeCount(); }
+    std::size_t linkCount() const { return i_.size(); }
+    int linkNode(std::size_t l, int end) const { return end == 0 ? i_[l] : j_[l]; }
+    double restLength(std::size_t l) const { return l0_[l]; }
+    double linkK0(std::size_t l) const { return k_[l]; }  // k0 x linkScale, g/s^2
+
+    // Tension of link l at length len (mm).
+    LinkTension tension(std::size_t l, double len) const;
+
+    // f = sum of link forces + m g on every node (constrained nodes included, so
+    // their entries are the reactions). Broken links are skipped. uN.
+    void forces(const std::vector<Vec3>& x, const std::vector<std::uint8_t>& broken, std::vector<Vec3>& f) const;
+    // Elastic energy of the links plus gravitational potential -sum m g.x, g·mm^2/s^2 (= 1 nJ).
+    double potentialEnergy(const std::vector<Vec3>& x, const std::vector<std::uint8_t>& broken) const;
+    double elasticEnergy(const std::vector<Vec3>& x, const std::vector<std::uint8_t>& broken) const;
+    double kineticEnergy(const std::vector<Vec3>& v) const;
+
+    // Residual of equation (2) on the free nodes: ||sum f|| and the force scale
+    // ||sum |link force| + |m g| || it is measured against (relative residual = r / scale).
+    struct Residual {
+        double norm = 0.0;
+        double scale = 0.0;
+        double relative() const { return scale > 0.0 ? norm / scale : norm; }
+    };
+    Residual residual(const MassSpringState& s) const;
+
+    // Stiffness K = -df/dx on the nodes with dof[node] >= 0 (3 consecutive dofs each),
+    // lower and upper parts. projectSpd drops the negative geometric term of
+    // compressed links so K is positive semi-definite (Newton then always descends).
+    Eigen::SparseMatrix<double> stiffness(const std::vector<Vec3>& x, const std::vector<std::uint8_t>& broken,
+                                          const std::vector<int>& dof, int dofCount, bool projectSpd) const;
+    // Per-link 3x3 stiffness block H_l (K_ii += H, K_ij -= H), projected to PSD.
+    void linkBlocks(const std::vector<Vec3>& x, const std::vector<std::uint8_t>& broken,
+                    std::vector<Eigen::Matrix3d>& blocks) const;
+
+    // Upper bound on the highest angular frequency sqrt(lambda_max(M^-1 K)) at x,
+    // from Gershgorin's theorem on M^-1/2 K M^-1/2, rad/s.
+    double gershgorinOmegaMax(const MassSpringState& s) const;
+
+    // Tears links beyond their failure strain and flags over-strain crossings;
+    // appends the events. Returns the number of links torn.
+    int updateStrainEvents(MassSpringState& s, std::vector<TissueEvent>& events) const;
+
+private:
+    const MassSpringTemplate* mesh_;
+    Vec3 gravity_;
+    std::vector<int> i_, j_;
+    std::vector<double> l0_, k_, b_;
+    std::vector<double> damage_, failure_;
+};
+
+// dof[node] = running index for nodes that are neither fixed nor held, else -1.
+// Returns the number of free nodes.
+int freeDofMap(const MassSpringTemplate& mesh, const MassSpringState& s, std::vector<int>& dof);
+
+}  // namespace simcore

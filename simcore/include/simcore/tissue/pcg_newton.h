@@ -1,0 +1,49 @@
+#pragma once
+// Fast global quasi-static solver (the vessels' default): warm-started inexact
+// Newton whose linear systems are solved by conjugate gradients preconditioned with
+// a sparse Cholesky factor of the rest stiffness, computed once per template.
+// Holding or releasing nodes does not refactor: the factor covers every non-fixed
+// node and the held ones are eliminated by a small capacitance (Woodbury) matrix.
+#include <simcore/tissue/quasi_static.h>
+
+#include <Eigen/Dense>
+#include <memory>
+
+namespace simcore {
+
+struct PcgNewtonDef {
+    int cgIterations = 4;          // conjugate-gradient iterations per Newton iteration at most
+    double cgTolerance = 1e-3;     // stop CG when the residual fell by this factor
+    int lineSearchSteps = 3;       // halvings when a Newton step raises the residual
+};
+
+class PcgNewtonSolver final : public QuasiStaticSolver {
+public:
+    PcgNewtonSolver(const MassSpringTemplate& mesh, const Vec3& gravity_mm_per_s2, const PcgNewtonDef& def = {});
+    ~PcgNewtonSolver() override;
+    std::string name() const override { return "newton-pcg"; }
+    void prepare(const MassSpringState& state) override;
+    void iterate(MassSpringState& state) override;
+    PcgNewtonDef& def() { return def_; }
+    // Nonzeros of the Cholesky factor (cost of one preconditioner application).
+    long factorNonZeros() const;
+
+private:
+    struct Factor;
+    void applyPreconditioner(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
+    void applyStiffness(const Eigen::VectorXd& p, Eigen::VectorXd& y) const;
+    void residual(const MassSpringState& s, Eigen::VectorXd& r) const;
+
+    PcgNewtonDef def_;
+    std::unique_ptr<Factor> factor_;
+    std::vector<int> dof_;                 // node -> dof block over non-fixed nodes (-1 fixed)
+    int dofCount_ = 0;
+    std::vector<int> heldDofs_;            // scalar dofs held in the current frame
+    Eigen::MatrixXd w_;                    // K0^-1 E
+    Eigen::LLT<Eigen::MatrixXd> capacitance_;  // E^T K0^-1 E
+    std::vector<std::uint8_t> cachedHeld_;
+    std::vector<Eigen::Matrix3d> blocks_;
+    Eigen::VectorXd heldMask_;             // 0 on held dofs, 1 elsewhere
+};
+
+}  // namespace simcore

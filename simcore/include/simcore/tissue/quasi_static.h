@@ -1,0 +1,57 @@
+#pragma once
+// Quasi-static solvers of the paper's equation (2): sum_j F_ij + m_i g = 0 at every
+// free node, the fixed and held nodes prescribed. Each frame the caller places the
+// held nodes, then step() runs a fixed number of work units (iterations, never
+// wall-clock time) so that the result is deterministic.
+#include <simcore/tissue/force_model.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace simcore {
+
+class QuasiStaticSolver {
+public:
+    QuasiStaticSolver(const MassSpringTemplate& mesh, const Vec3& gravity_mm_per_s2);
+    virtual ~QuasiStaticSolver() = default;
+    QuasiStaticSolver(const QuasiStaticSolver&) = delete;
+    QuasiStaticSolver& operator=(const QuasiStaticSolver&) = delete;
+
+    virtual std::string name() const = 0;
+    // Frame set-up after the caller moved held nodes (or changed which are held):
+    // caches that depend on the constraint set are rebuilt here.
+    virtual void prepare(const MassSpringState& state) = 0;
+    // One unit of work: a sweep (relaxation) or a Newton iteration (global solvers).
+    virtual void iterate(MassSpringState& state) = 0;
+
+    // prepare + `iterations` work units + tear/over-strain detection. Velocities are
+    // zeroed (quasi-static: no inertia). Events are readable until the next step.
+    void step(MassSpringState& state, int iterations);
+    const std::vector<TissueEvent>& events() const { return events_; }
+    const ForceModel& model() const { return model_; }
+
+protected:
+    ForceModel model_;
+    std::vector<TissueEvent> events_;
+};
+
+// Damped Newton with a sparse direct factorisation of the exact stiffness (falls back
+// to the positive semi-definite projection when the exact one is indefinite), and a
+// backtracking line search on the potential energy. The converged reference.
+class NewtonSolver final : public QuasiStaticSolver {
+public:
+    using QuasiStaticSolver::QuasiStaticSolver;
+    std::string name() const override { return "newton-direct"; }
+    void prepare(const MassSpringState&) override {}
+    void iterate(MassSpringState& state) override;
+    // Iterates until the relative residual is <= tolerance (or maxIterations);
+    // returns the relative residual reached.
+    double solve(MassSpringState& state, double tolerance, int maxIterations);
+};
+
+// The solvers by name: "relaxation", "newton-pcg" (default), "newton-direct".
+std::unique_ptr<QuasiStaticSolver> makeQuasiStaticSolver(const std::string& name, const MassSpringTemplate& mesh,
+                                                         const Vec3& gravity_mm_per_s2);
+
+}  // namespace simcore

@@ -1,0 +1,147 @@
+#include <simcore/tissue/pcg_newton.h>
+
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <cmath>
+
+namespace simcore {
+
+struct PcgNewtonSolver::Factor {
+    Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt;
+};
+
+PcgNewtonSolver::PcgNewtonSolver(const MassSpringTemplate& mesh, const Vec3& gravity, const PcgNewtonDef& def)
+    : QuasiStaticSolver(mesh, gravity), def_(def), factor_(std::make_unique<Factor>())
+{
+    // Rest stiffness over every non-fixed node: the links' axial springs only
+    // (no prestress at rest), positive definite once the clamps remove rigid motion.
+    MassSpringState rest = restState(mesh);
+    dofCount_ = freeDofMap(mesh, rest, dof_);
+    const Eigen::SparseMatrix<double> k0 = model_.stiffness(rest.positions, rest.broken, dof_, dofCount_, true);
+    factor_->llt.compute(k0);
+    if (factor_->llt.info() != Eigen::Success) {
+        // A mesh with a floating part (no clamp): regularise with a small mass-like shift.
+        Eigen::SparseMatrix<double> shifted = k0;
+        double diag = 0.0;
+        for (int i = 0; i < shifted.rows(); ++i) diag = std::max(diag, shifted.coeff(i, i));
+        for (int i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) += 1e-6 * diag;
+        factor_->llt.compute(shifted);
+    }
+    heldMask_ = Eigen::VectorXd::Ones(3 * dofCount_);
+}
+
+PcgNewtonSolver::~PcgNewtonSolver() = default;
+
+long PcgNewtonSolver::factorNonZeros() const
+{
+    return static_cast<long>(factor_->llt.matrixL().nestedExpression().nonZeros());
+}
+
+void PcgNewtonSolver::prepare(const MassSpringState& s)
+{
+    if (s.held == cachedHeld_) return;
+    cachedHeld_ = s.held;
+    // Constraint change: E selects the held dofs; W = K0^-1 E and the capacitance
+    // S = E^T W make the preconditioner the exact inverse of K0 restricted to the free
+    // dofs (Woodbury), without refactoring.
+    heldDofs_.clear();
+    heldMask_.setOnes();
+    for (std::size_t a = 0; a < s.held.size(); ++a)
+        if (s.held[a] && dof_[a] >= 0)
+            for (int r = 0; r < 3; ++r) {
+                heldDofs_.push_back(3 * dof_[a] + r);
+                heldMask_[3 * dof_[a] + r] = 0.0;
+            }
+    const int c = static_cast<int>(heldDofs_.size());
+    if (c == 0) {
+        w_.resize(0, 0);
+        return;
+    }
+    Eigen::MatrixXd e = Eigen::MatrixXd::Zero(3 * dofCount_, c);
+    for (int k = 0; k < c; ++k) e(heldDofs_[k], k) = 1.0;
+    w_ = factor_->llt.solve(e);
+    Eigen::MatrixXd cap(c, c);
+    for (int k = 0; k < c; ++k) cap.row(k) = w_.row(heldDofs_[k]);
+    capacitance_.compute(0.5 * (cap + cap.transpose()));
+}
+
+void PcgNewtonSolver::applyPreconditioner(const Eigen::VectorXd& r, Eigen::VectorXd& z) const
+{
+    z = factor_->llt.solve(r);
+    if (!heldDofs_.empty()) {
+        Eigen::VectorXd zh(heldDofs_.size());
+        for (std::size_t k = 0; k < heldDofs_.size(); ++k) zh[k] = z[heldDofs_[k]];
+        z.noalias() -= w_ * capacitance_.solve(zh);
+        z.array() *= heldMask_.array();
+    }
+}
+
+void PcgNewtonSolver::applyStiffness(const Eigen::VectorXd& p, Eigen::VectorXd& y) const
+{
+    y.setZero(p.size());
+    for (std::size_t l = 0; l < blocks_.size(); ++l) {
+        const int a = dof_[model_.linkNode(l, 0)], b = dof_[model_.linkNode(l, 1)];
+        if (a < 0 && b < 0) continue;
+        Vec3 d = Vec3::Zero();
+        if (a >= 0) d += p.segment<3>(3 * a);
+        if (b >= 0) d -= p.segment<3>(3 * b);
+        const Vec3 hd = blocks_[l] * d;
+        if (a >= 0) y.segment<3>(3 * a) += hd;
+        if (b >= 0) y.segment<3>(3 * b) -= hd;
+    }
+    y.array() *= heldMask_.array();
+}
+
+void PcgNewtonSolver::residual(const MassSpringState& s, Eigen::VectorXd& r) const
+{
+    std::vector<Vec3> f;
+    model_.forces(s.positions, s.broken, f);
+    r.resize(3 * dofCount_);
+    for (std::size_t a = 0; a < f.size(); ++a)
+        if (dof_[a] >= 0) r.segment<3>(3 * dof_[a]) = f[a];
+    r.array() *= heldMask_.array();
+}
+
+void PcgNewtonSolver::iterate(MassSpringState& s)
+{
+    if (dofCount_ == 0) return;
+    if (s.held != cachedHeld_) prepare(s);
+    Eigen::VectorXd r;
+    residual(s, r);
+    const double r0 = r.norm();
+    if (r0 == 0.0) return;
+    model_.linkBlocks(s.positions, s.broken, blocks_);
+
+    // K p = r (K = -df/dx): preconditioned conjugate gradients from p = 0.
+    Eigen::VectorXd p = Eigen::VectorXd::Zero(r.size()), res = r, z, dir, q;
+    applyPreconditioner(res, z);
+    dir = z;
+    double rz = res.dot(z);
+    for (int k = 0; k < def_.cgIterations; ++k) {
+        applyStiffness(dir, q);
+        const double dq = dir.dot(q);
+        if (!(dq > 0.0)) break;
+        const double a = rz / dq;
+        p.noalias() += a * dir;
+        res.noalias() -= a * q;
+        if (res.norm() <= def_.cgTolerance * r0 || k + 1 == def_.cgIterations) break;
+        applyPreconditioner(res, z);
+        const double rzNew = res.dot(z);
+        dir = z + (rzNew / rz) * dir;
+        rz = rzNew;
+    }
+
+    const std::vector<Vec3> x0 = s.positions;
+    double t = 1.0;
+    for (int k = 0; k <= def_.lineSearchSteps; ++k, t *= 0.5) {
+        for (std::size_t a = 0; a < x0.size(); ++a)
+            if (dof_[a] >= 0 && !s.held[a]) s.positions[a] = x0[a] + t * p.segment<3>(3 * dof_[a]);
+        if (k == def_.lineSearchSteps) break;
+        Eigen::VectorXd r1;
+        residual(s, r1);
+        if (r1.norm() < r0) break;
+    }
+}
+
+}  // namespace simcore

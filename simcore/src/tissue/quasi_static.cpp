@@ -1,0 +1,83 @@
+#include <simcore/tissue/pcg_newton.h>
+#include <simcore/tissue/quasi_static.h>
+#include <simcore/tissue/relaxation.h>
+
+#include <Eigen/SparseCholesky>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace simcore {
+
+QuasiStaticSolver::QuasiStaticSolver(const MassSpringTemplate& mesh, const Vec3& gravity)
+    : model_(mesh, gravity)
+{
+}
+
+void QuasiStaticSolver::step(MassSpringState& state, int iterations)
+{
+    events_.clear();
+    prepare(state);
+    for (int k = 0; k < iterations; ++k) iterate(state);
+    for (auto& v : state.velocities) v.setZero();
+    model_.updateStrainEvents(state, events_);
+}
+
+void NewtonSolver::iterate(MassSpringState& s)
+{
+    const auto& m = model_.mesh();
+    std::vector<int> dof;
+    const int n = freeDofMap(m, s, dof);
+    if (n == 0) return;
+    std::vector<Vec3> f;
+    model_.forces(s.positions, s.broken, f);
+    Eigen::VectorXd g(3 * n);  // gradient of the potential = -f
+    for (std::size_t i = 0; i < m.nodeCount(); ++i)
+        if (dof[i] >= 0) g.segment<3>(3 * dof[i]) = -f[i];
+
+    Eigen::VectorXd p;
+    {
+        Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(model_.stiffness(s.positions, s.broken, dof, n, false));
+        if (ldlt.info() == Eigen::Success && (ldlt.vectorD().array() > 0.0).all()) p = ldlt.solve(-g);
+    }
+    if (p.size() == 0 || !p.allFinite() || p.dot(g) >= 0.0) {
+        Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(model_.stiffness(s.positions, s.broken, dof, n, true));
+        p = ldlt.solve(-g);
+        if (ldlt.info() != Eigen::Success || !p.allFinite()) p = -g * 1e-9;
+    }
+    // Backtracking: accept when the energy drops (Armijo) or, near convergence where
+    // energy differences sink under round-off, when the residual drops.
+    const std::vector<Vec3> x0 = s.positions;
+    const double e0 = model_.potentialEnergy(x0, s.broken);
+    const double r0 = g.norm();
+    double t = 1.0;
+    for (int k = 0; k < 30; ++k, t *= 0.5) {
+        for (std::size_t i = 0; i < m.nodeCount(); ++i)
+            if (dof[i] >= 0) s.positions[i] = x0[i] + t * p.segment<3>(3 * dof[i]);
+        const double e1 = model_.potentialEnergy(s.positions, s.broken);
+        if (e1 <= e0 + 1e-4 * t * p.dot(g)) return;
+        if (model_.residual(s).norm < r0) return;
+    }
+    s.positions = x0;
+}
+
+double NewtonSolver::solve(MassSpringState& s, double tolerance, int maxIterations)
+{
+    double rel = model_.residual(s).relative();
+    for (int k = 0; k < maxIterations && rel > tolerance; ++k) {
+        iterate(s);
+        rel = model_.residual(s).relative();
+    }
+    return rel;
+}
+
+std::unique_ptr<QuasiStaticSolver> makeQuasiStaticSolver(const std::string& name, const MassSpringTemplate& mesh,
+                                                         const Vec3& gravity)
+{
+    if (name == "relaxation") return std::make_unique<RelaxationSolver>(mesh, gravity);
+    if (name == "newton-pcg") return std::make_unique<PcgNewtonSolver>(mesh, gravity);
+    if (name == "newton-direct") return std::make_unique<NewtonSolver>(mesh, gravity);
+    throw std::invalid_argument("unknown quasi-static solver '" + name + "' (relaxation, newton-pcg, newton-direct)");
+}
+
+}  // namespace simcore

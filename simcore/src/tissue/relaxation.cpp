@@ -1,0 +1,142 @@
+#include <simcore/tissue/relaxation.h>
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+namespace simcore {
+
+RelaxationSolver::RelaxationSolver(const MassSpringTemplate& mesh, const Vec3& gravity, const RelaxationDef& def)
+    : QuasiStaticSolver(mesh, gravity), def_(def)
+{
+    const std::size_t n = mesh.nodeCount();
+    std::vector<int> count(n + 1, 0);
+    for (const auto& l : mesh.links) {
+        ++count[l[0] + 1];
+        ++count[l[1] + 1];
+    }
+    for (std::size_t a = 0; a < n; ++a) count[a + 1] += count[a];
+    adjStart_ = count;
+    adjNode_.resize(count[n]);
+    adjLink_.resize(count[n]);
+    std::vector<int> fill(count.begin(), count.end() - 1);
+    for (std::size_t l = 0; l < mesh.linkCount(); ++l) {
+        const int a = mesh.links[l][0], b = mesh.links[l][1];
+        adjNode_[fill[a]] = b;
+        adjLink_[fill[a]++] = static_cast<int>(l);
+        adjNode_[fill[b]] = a;
+        adjLink_[fill[b]++] = static_cast<int>(l);
+    }
+    hot_.assign(n, 0);
+}
+
+double RelaxationSolver::alphaBound(const MassSpringState& s) const
+{
+    const std::size_t n = model_.nodeCount();
+    std::vector<double> sum(n, 0.0);
+    for (std::size_t l = 0; l < model_.linkCount(); ++l) {
+        if (s.broken[l]) continue;
+        const int a = model_.linkNode(l, 0), b = model_.linkNode(l, 1);
+        const double len = (s.positions[b] - s.positions[a]).norm();
+        const LinkTension t = model_.tension(l, len);
+        const double k = std::max(t.slope, std::abs(t.tension) / len);
+        sum[a] += k;
+        sum[b] += k;
+    }
+    double kmax = 0.0;
+    for (std::size_t a = 0; a < n; ++a)
+        if (!s.constrained(model_.mesh(), a)) kmax = std::max(kmax, sum[a]);
+    return kmax > 0.0 ? 1.0 / kmax : 0.0;
+}
+
+void RelaxationSolver::rebuildOrder(const MassSpringState& s)
+{
+    const auto& m = model_.mesh();
+    const std::size_t n = m.nodeCount();
+    order_.clear();
+    level_.assign(n, -1);
+    std::vector<int> seeds;
+    for (std::size_t a = 0; a < n; ++a)
+        if (s.held[a]) seeds.push_back(static_cast<int>(a));
+    // Rest distance to the nearest held node (few held nodes: direct).
+    auto withinReach = [&](int a) {
+        if (!std::isfinite(def_.maxDistance_mm) || seeds.empty()) return true;
+        for (int h : seeds)
+            if ((m.restPositions[a] - m.restPositions[h]).norm() <= def_.maxDistance_mm) return true;
+        return false;
+    };
+    bfsActive_ = !seeds.empty() && def_.breadthFirst;
+    if (!bfsActive_) {
+        // Nothing displaced (e.g. sag under gravity) or index order requested.
+        for (std::size_t a = 0; a < n; ++a)
+            if (!s.constrained(m, a) && withinReach(static_cast<int>(a))) {
+                order_.push_back(static_cast<int>(a));
+                level_[a] = 1;
+            }
+        for (int h : seeds) level_[h] = 0;
+        return;
+    }
+    std::deque<int> queue;
+    for (int h : seeds) {
+        level_[h] = 0;
+        queue.push_back(h);
+    }
+    while (!queue.empty()) {
+        const int a = queue.front();
+        queue.pop_front();
+        for (int e = adjStart_[a]; e < adjStart_[a + 1]; ++e) {
+            const int b = adjNode_[e];
+            if (s.broken[adjLink_[e]] || level_[b] >= 0) continue;
+            if (m.fixed[b] || s.held[b] || !withinReach(b)) continue;
+            level_[b] = level_[a] + 1;
+            order_.push_back(b);
+            queue.push_back(b);
+        }
+    }
+}
+
+void RelaxationSolver::prepare(const MassSpringState& s)
+{
+    if (s.held != cachedHeld_ || s.broken != cachedBroken_ || def_.maxDistance_mm != cachedDistance_
+        || def_.breadthFirst != cachedBfs_) {
+        rebuildOrder(s);
+        cachedHeld_ = s.held;
+        cachedBroken_ = s.broken;
+        cachedDistance_ = def_.maxDistance_mm;
+        cachedBfs_ = def_.breadthFirst;
+    }
+    alpha_ = def_.alpha_mm_per_uN > 0.0 ? def_.alpha_mm_per_uN : def_.alphaScale * alphaBound(s);
+}
+
+void RelaxationSolver::iterate(MassSpringState& s)
+{
+    const auto& m = model_.mesh();
+    const Vec3 g = model_.gravity();
+    const bool cut = def_.forceCutoff_uN > 0.0 && bfsActive_;
+    for (std::size_t a = 0; a < m.nodeCount(); ++a) hot_[a] = level_[a] == 0 ? 1 : 0;
+    auto& x = s.positions;
+    for (int a : order_) {
+        if (cut) {
+            // Propagation: a node moves only when a node one level closer to the
+            // displaced nodes carried a force above the cutoff in this sweep.
+            bool fed = false;
+            for (int e = adjStart_[a]; e < adjStart_[a + 1] && !fed; ++e) {
+                const int b = adjNode_[e];
+                fed = level_[b] == level_[a] - 1 && hot_[b];
+            }
+            if (!fed) continue;
+        }
+        Vec3 f = m.masses[a] * g;
+        for (int e = adjStart_[a]; e < adjStart_[a + 1]; ++e) {
+            const int l = adjLink_[e];
+            if (s.broken[l]) continue;
+            const Vec3 d = x[adjNode_[e]] - x[a];
+            const double len = d.norm();
+            f += (model_.tension(l, len).tension / len) * d;
+        }
+        x[a] += alpha_ * f;
+        if (!cut || f.norm() >= def_.forceCutoff_uN) hot_[a] = 1;
+    }
+}
+
+}  // namespace simcore
