@@ -29,6 +29,7 @@ PcgNewtonSolver::PcgNewtonSolver(const MassSpringTemplate& mesh, const Vec3& gra
         factor_->llt.compute(shifted);
     }
     heldMask_ = Eigen::VectorXd::Ones(3 * dofCount_);
+    lastX_ = mesh.restPositions;
 }
 
 PcgNewtonSolver::~PcgNewtonSolver() = default;
@@ -38,9 +39,30 @@ long PcgNewtonSolver::factorNonZeros() const
     return static_cast<long>(factor_->llt.matrixL().nestedExpression().nonZeros());
 }
 
-void PcgNewtonSolver::prepare(const MassSpringState& s)
+void PcgNewtonSolver::prepare(MassSpringState& s)
 {
-    if (s.held == cachedHeld_) return;
+    if (def_.predictor) predict(s);
+    else if (s.held != cachedHeld_) updateConstraints(s);
+}
+
+void PcgNewtonSolver::predict(MassSpringState& s)
+{
+    if (s.held != cachedHeld_) updateConstraints(s);
+    if (heldDofs_.empty() || lastX_.size() != s.positions.size()) return;
+    Eigen::VectorXd du(heldDofs_.size());
+    for (std::size_t a = 0, k = 0; a < s.held.size(); ++a)
+        if (s.held[a] && dof_[a] >= 0)
+            for (int r = 0; r < 3; ++r) du[k++] = s.positions[a][r] - lastX_[a][r];
+    if (du.lpNorm<Eigen::Infinity>() == 0.0) return;
+    // K0 dx = E lambda with E^T dx = du: dx = W S^-1 du.
+    const Eigen::VectorXd dx = w_ * capacitance_.solve(du);
+    for (std::size_t a = 0; a < s.positions.size(); ++a)
+        if (dof_[a] >= 0 && !s.held[a]) s.positions[a] += dx.segment<3>(3 * dof_[a]);
+    lastX_ = s.positions;
+}
+
+void PcgNewtonSolver::updateConstraints(const MassSpringState& s)
+{
     cachedHeld_ = s.held;
     // Constraint change: E selects the held dofs; W = K0^-1 E and the capacitance
     // S = E^T W make the preconditioner the exact inverse of K0 restricted to the free
@@ -106,11 +128,14 @@ void PcgNewtonSolver::residual(const MassSpringState& s, Eigen::VectorXd& r) con
 void PcgNewtonSolver::iterate(MassSpringState& s)
 {
     if (dofCount_ == 0) return;
-    if (s.held != cachedHeld_) prepare(s);
+    prepare(s);  // no-op unless held nodes moved since the last call
     Eigen::VectorXd r;
     residual(s, r);
     const double r0 = r.norm();
-    if (r0 == 0.0) return;
+    if (r0 == 0.0) {
+        lastX_ = s.positions;
+        return;
+    }
     model_.linkBlocks(s.positions, s.broken, blocks_);
 
     // K p = r (K = -df/dx): preconditioned conjugate gradients from p = 0.
@@ -142,6 +167,7 @@ void PcgNewtonSolver::iterate(MassSpringState& s)
         residual(s, r1);
         if (r1.norm() < r0) break;
     }
+    lastX_ = s.positions;
 }
 
 }  // namespace simcore

@@ -23,6 +23,20 @@ void QuasiStaticSolver::step(MassSpringState& state, int iterations)
     model_.updateStrainEvents(state, events_);
 }
 
+struct NewtonSolver::Factor {
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+    std::vector<int> dof;
+    std::vector<std::uint8_t> broken;
+    bool analysed = false;
+};
+
+NewtonSolver::NewtonSolver(const MassSpringTemplate& mesh, const Vec3& gravity)
+    : QuasiStaticSolver(mesh, gravity), factor_(std::make_unique<Factor>())
+{
+}
+
+NewtonSolver::~NewtonSolver() = default;
+
 void NewtonSolver::iterate(MassSpringState& s)
 {
     const auto& m = model_.mesh();
@@ -35,15 +49,36 @@ void NewtonSolver::iterate(MassSpringState& s)
     for (std::size_t i = 0; i < m.nodeCount(); ++i)
         if (dof[i] >= 0) g.segment<3>(3 * dof[i]) = -f[i];
 
-    Eigen::VectorXd p;
-    {
-        Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(model_.stiffness(s.positions, s.broken, dof, n, false));
-        if (ldlt.info() == Eigen::Success && (ldlt.vectorD().array() > 0.0).all()) p = ldlt.solve(-g);
+    auto& fac = *factor_;
+    if (!fac.analysed || fac.dof != dof || fac.broken != s.broken) {
+        fac.ldlt.analyzePattern(model_.stiffness(s.positions, s.broken, dof, n, true));
+        fac.dof = dof;
+        fac.broken = s.broken;
+        fac.analysed = true;
     }
+    Eigen::VectorXd p;
+    fac.ldlt.factorize(model_.stiffness(s.positions, s.broken, dof, n, false));
+    if (fac.ldlt.info() == Eigen::Success && (fac.ldlt.vectorD().array() > 0.0).all()) p = fac.ldlt.solve(-g);
     if (p.size() == 0 || !p.allFinite() || p.dot(g) >= 0.0) {
-        Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(model_.stiffness(s.positions, s.broken, dof, n, true));
-        p = ldlt.solve(-g);
-        if (ldlt.info() != Eigen::Success || !p.allFinite()) p = -g * 1e-9;
+        // Indefinite (compressed links) or singular (an untensioned chain has no
+        // lateral stiffness): the PSD projection, shifted until it factors.
+        Eigen::SparseMatrix<double> k = model_.stiffness(s.positions, s.broken, dof, n, true);
+        double diag = 0.0;
+        for (int i = 0; i < k.rows(); ++i) diag = std::max(diag, k.coeff(i, i));
+        double shift = 0.0;
+        for (int attempt = 0; attempt < 8; ++attempt) {
+            Eigen::SparseMatrix<double> ks = k;
+            if (shift > 0.0)
+                for (int i = 0; i < ks.rows(); ++i) ks.coeffRef(i, i) += shift;
+            fac.ldlt.factorize(ks);
+            if (fac.ldlt.info() == Eigen::Success && (fac.ldlt.vectorD().array() > 0.0).all()) {
+                p = fac.ldlt.solve(-g);
+                if (p.allFinite()) break;
+            }
+            shift = shift == 0.0 ? 1e-10 * diag : shift * 100.0;
+            p.resize(0);
+        }
+        if (p.size() == 0) p = -g / std::max(diag, 1e-300);
     }
     // Backtracking: accept when the energy drops (Armijo) or, near convergence where
     // energy differences sink under round-off, when the residual drops.

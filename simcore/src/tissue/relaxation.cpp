@@ -1,5 +1,7 @@
 #include <simcore/tissue/relaxation.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -32,21 +34,31 @@ RelaxationSolver::RelaxationSolver(const MassSpringTemplate& mesh, const Vec3& g
 
 double RelaxationSolver::alphaBound(const MassSpringState& s) const
 {
+    // x_i <- x_i + alpha f_i changes node i's error by (I - alpha K_ii), K_ii its own
+    // 3x3 stiffness block: stable while alpha lambda_max(K_ii) < 2 for every node.
+    // The bound alpha = 1 / max_i lambda_max(K_ii) sits at half that limit.
     const std::size_t n = model_.nodeCount();
-    std::vector<double> sum(n, 0.0);
+    std::vector<Eigen::Matrix3d> block(n, Eigen::Matrix3d::Zero());
     for (std::size_t l = 0; l < model_.linkCount(); ++l) {
         if (s.broken[l]) continue;
         const int a = model_.linkNode(l, 0), b = model_.linkNode(l, 1);
-        const double len = (s.positions[b] - s.positions[a]).norm();
+        const Vec3 d = s.positions[b] - s.positions[a];
+        const double len = d.norm();
         const LinkTension t = model_.tension(l, len);
-        const double k = std::max(t.slope, std::abs(t.tension) / len);
-        sum[a] += k;
-        sum[b] += k;
+        const Vec3 u = d / len;
+        const double g = std::max(t.tension / len, 0.0);
+        const Eigen::Matrix3d h = (t.slope - g) * u * u.transpose() + g * Eigen::Matrix3d::Identity();
+        block[a] += h;
+        block[b] += h;
     }
-    double kmax = 0.0;
-    for (std::size_t a = 0; a < n; ++a)
-        if (!s.constrained(model_.mesh(), a)) kmax = std::max(kmax, sum[a]);
-    return kmax > 0.0 ? 1.0 / kmax : 0.0;
+    double lmax = 0.0;
+    for (std::size_t a = 0; a < n; ++a) {
+        if (s.constrained(model_.mesh(), a)) continue;
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+        es.computeDirect(block[a], Eigen::EigenvaluesOnly);
+        lmax = std::max(lmax, es.eigenvalues().maxCoeff());
+    }
+    return lmax > 0.0 ? 1.0 / lmax : 0.0;
 }
 
 void RelaxationSolver::rebuildOrder(const MassSpringState& s)
@@ -95,7 +107,7 @@ void RelaxationSolver::rebuildOrder(const MassSpringState& s)
     }
 }
 
-void RelaxationSolver::prepare(const MassSpringState& s)
+void RelaxationSolver::prepare(MassSpringState& s)
 {
     if (s.held != cachedHeld_ || s.broken != cachedBroken_ || def_.maxDistance_mm != cachedDistance_
         || def_.breadthFirst != cachedBfs_) {

@@ -4,6 +4,9 @@
 // a sparse Cholesky factor of the rest stiffness, computed once per template.
 // Holding or releasing nodes does not refactor: the factor covers every non-fixed
 // node and the held ones are eliminated by a small capacitance (Woodbury) matrix.
+// Each frame starts with a predictor: the free nodes take the rest-stiffness response
+// W S^-1 du to the held nodes' motion du since the previous frame (O(nodes x held),
+// no solve), then Newton corrects the nonlinearity.
 #include <simcore/tissue/quasi_static.h>
 
 #include <Eigen/Dense>
@@ -12,9 +15,10 @@
 namespace simcore {
 
 struct PcgNewtonDef {
-    int cgIterations = 4;          // conjugate-gradient iterations per Newton iteration at most
+    int cgIterations = 2;          // conjugate-gradient iterations per Newton iteration at most
     double cgTolerance = 1e-3;     // stop CG when the residual fell by this factor
     int lineSearchSteps = 3;       // halvings when a Newton step raises the residual
+    bool predictor = true;         // linear response to the held nodes' motion at each prepare()
 };
 
 class PcgNewtonSolver final : public QuasiStaticSolver {
@@ -22,14 +26,20 @@ public:
     PcgNewtonSolver(const MassSpringTemplate& mesh, const Vec3& gravity_mm_per_s2, const PcgNewtonDef& def = {});
     ~PcgNewtonSolver() override;
     std::string name() const override { return "newton-pcg"; }
-    void prepare(const MassSpringState& state) override;
+    void prepare(MassSpringState& state) override;
     void iterate(MassSpringState& state) override;
     PcgNewtonDef& def() { return def_; }
     // Nonzeros of the Cholesky factor (cost of one preconditioner application).
     long factorNonZeros() const;
+    // The predictor measures the held nodes' motion from the positions the solver
+    // last left (initially the rest shape); call this when the state was changed
+    // behind the solver's back.
+    void resetWarmStart(const MassSpringState& state) { lastX_ = state.positions; }
 
 private:
     struct Factor;
+    void updateConstraints(const MassSpringState& state);
+    void predict(MassSpringState& state);
     void applyPreconditioner(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
     void applyStiffness(const Eigen::VectorXd& p, Eigen::VectorXd& y) const;
     void residual(const MassSpringState& s, Eigen::VectorXd& r) const;
@@ -44,6 +54,7 @@ private:
     std::vector<std::uint8_t> cachedHeld_;
     std::vector<Eigen::Matrix3d> blocks_;
     Eigen::VectorXd heldMask_;             // 0 on held dofs, 1 elsewhere
+    std::vector<Vec3> lastX_;              // positions when the solver last finished
 };
 
 }  // namespace simcore

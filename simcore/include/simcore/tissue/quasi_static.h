@@ -20,8 +20,9 @@ public:
 
     virtual std::string name() const = 0;
     // Frame set-up after the caller moved held nodes (or changed which are held):
-    // caches that depend on the constraint set are rebuilt here.
-    virtual void prepare(const MassSpringState& state) = 0;
+    // caches that depend on the constraint set are rebuilt here, and a solver may
+    // warm-start the free nodes (a predictor).
+    virtual void prepare(MassSpringState& state) = 0;
     // One unit of work: a sweep (relaxation) or a Newton iteration (global solvers).
     virtual void iterate(MassSpringState& state) = 0;
 
@@ -41,13 +42,18 @@ protected:
 // backtracking line search on the potential energy. The converged reference.
 class NewtonSolver final : public QuasiStaticSolver {
 public:
-    using QuasiStaticSolver::QuasiStaticSolver;
+    NewtonSolver(const MassSpringTemplate& mesh, const Vec3& gravity_mm_per_s2);
+    ~NewtonSolver() override;
     std::string name() const override { return "newton-direct"; }
-    void prepare(const MassSpringState&) override {}
+    void prepare(MassSpringState&) override {}
     void iterate(MassSpringState& state) override;
     // Iterates until the relative residual is <= tolerance (or maxIterations);
     // returns the relative residual reached.
     double solve(MassSpringState& state, double tolerance, int maxIterations);
+
+private:
+    struct Factor;  // symbolic analysis reused while the free set and links stay the same
+    std::unique_ptr<Factor> factor_;
 };
 
 // The solvers by name: "relaxation", "newton-pcg" (default), "newton-direct".

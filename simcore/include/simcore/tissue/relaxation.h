@@ -11,9 +11,9 @@
 namespace simcore {
 
 struct RelaxationDef {
-    // alpha = alphaScale / max_i sum_j dT/dl of the links at i (the Gershgorin
-    // bound of the node's own 3x3 stiffness block at the current strains).
-    // In-place sweeps are stable below alphaScale ~ 2; the benchmark searches it.
+    // alpha = alphaScale / max_i lambda_max(K_ii), K_ii node i's own 3x3 stiffness
+    // block at the current strains: each update is stable below alphaScale = 2.
+    // The paper found alpha by trial; the benchmark searches alphaScale per mesh.
     double alphaScale = 1.0;          // dimensionless
     double alpha_mm_per_uN = 0.0;     // > 0: use this alpha instead of the bound, mm/uN
     double maxDistance_mm = std::numeric_limits<double>::infinity();  // rest distance from the nearest held node
@@ -25,13 +25,13 @@ class RelaxationSolver final : public QuasiStaticSolver {
 public:
     RelaxationSolver(const MassSpringTemplate& mesh, const Vec3& gravity_mm_per_s2, const RelaxationDef& def = {});
     std::string name() const override { return "relaxation"; }
-    void prepare(const MassSpringState& state) override;
+    void prepare(MassSpringState& state) override;
     void iterate(MassSpringState& state) override;
 
     RelaxationDef& def() { return def_; }
     double alpha() const { return alpha_; }
     std::size_t activeNodes() const { return order_.size(); }
-    // The alpha of the stability bound at this state with alphaScale = 1, mm/uN.
+    // 1 / max_i lambda_max(K_ii) at this state (alphaScale = 1), mm/uN.
     double alphaBound(const MassSpringState& state) const;
 
 private:

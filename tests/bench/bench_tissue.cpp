@@ -1,0 +1,302 @@
+// `microsim-cli bench tissue [--json] [--quick] [--plot FILE.svg] [--cache DIR|--no-cache]`
+// The tracking benchmark of issue 3: every quasi-static solver, warm-started, given
+// the same wall-clock budget per frame, against converged references.
+#include "bench_registry.h"
+#include "bench_tissue_plot.h"
+#include "bench_tissue_scenario.h"
+
+#include <simcore/tissue/pcg_newton.h>
+#include <simcore/tissue/relaxation.h>
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTextStream>
+#include <QThread>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace microsim::bench::tissue {
+namespace {
+
+using simcore::MassSpringState;
+using simcore::Vec3;
+using Clock = std::chrono::steady_clock;
+const Vec3 kGravity(0.0, 0.0, -9810.0);
+constexpr const char* kDefaultSolver = "newton-pcg";
+
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+struct Tracking {
+    double meanError = 0, worstError = 0, meanResidual = 0, meanFrameMs = 0, worstFrameMs = 0, meanIterations = 0;
+};
+
+// Runs the 30 frames from the rest shape. Each frame: place the grabs, prepare
+// (constraint updates, predictor), then iterate while the next iteration is
+// expected to fit the budget (running estimate of an iteration's cost; zero
+// iterations when even one does not fit).
+Tracking track(const Scenario& sc, const References& refs, simcore::QuasiStaticSolver& solver, double budgetMs)
+{
+    MassSpringState s = simcore::restState(sc.vessel.mesh);
+    if (auto* p = dynamic_cast<simcore::PcgNewtonSolver*>(&solver)) p->resetWarmStart(s);
+    Tracking t;
+    double iterCost = 0.0;
+    for (int f = 1; f <= sc.frames; ++f) {
+        sc.apply(s, f);
+        const auto t0 = Clock::now();
+        solver.prepare(s);
+        int it = 0;
+        while (msSince(t0) + iterCost <= budgetMs) {
+            const auto ti = Clock::now();
+            solver.iterate(s);
+            const double c = msSince(ti);
+            iterCost = iterCost == 0.0 ? c : 0.8 * iterCost + 0.2 * c;
+            ++it;
+        }
+        const double frameMs = msSince(t0);
+        t.meanFrameMs += frameMs / sc.frames;
+        t.worstFrameMs = std::max(t.worstFrameMs, frameMs);
+        t.meanIterations += double(it) / sc.frames;
+        const double e = sc.error(s, refs.frames[f - 1]);
+        t.meanError += e / sc.frames;
+        t.worstError = std::max(t.worstError, e);
+        t.meanResidual += solver.model().residual(s).relative() / sc.frames;
+    }
+    return t;
+}
+
+// Cold start at the last frame's grab: error against solver time.
+Curve convergence(const Scenario& sc, const References& refs, simcore::QuasiStaticSolver& solver, double capMs,
+                  const QString& label)
+{
+    MassSpringState s = simcore::restState(sc.vessel.mesh);
+    if (auto* p = dynamic_cast<simcore::PcgNewtonSolver*>(&solver)) p->resetWarmStart(s);
+    sc.apply(s, sc.frames);
+    Curve c;
+    c.label = label;
+    double elapsed = 0.0;
+    const auto t0 = Clock::now();
+    solver.prepare(s);
+    elapsed += msSince(t0);
+    c.points.push_back({std::max(elapsed, 1e-3), sc.error(s, refs.frames.back())});
+    double nextRecord = elapsed;
+    while (elapsed < capMs) {
+        const auto ti = Clock::now();
+        solver.iterate(s);
+        elapsed += msSince(ti);
+        if (elapsed >= nextRecord || elapsed >= capMs) {
+            const double e = sc.error(s, refs.frames.back());
+            c.points.push_back({elapsed, e});
+            nextRecord = elapsed * 1.08;  // log-spaced samples
+            if (e < 1e-4) break;
+        }
+    }
+    return c;
+}
+
+double timeTo(const Curve& c, double level)
+{
+    for (const auto& p : c.points)
+        if (p.second <= level) return p.first;
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+QJsonValue jsonMs(double v) { return std::isnan(v) ? QJsonValue() : QJsonValue(std::round(v * 100) / 100); }
+
+struct RelaxParams {
+    double alphaScale = 1.0, maxDistance = std::numeric_limits<double>::infinity(), cutoff = 0.0;
+};
+
+void setRelax(simcore::RelaxationSolver& r, const RelaxParams& p)
+{
+    r.def().alphaScale = p.alphaScale;
+    r.def().maxDistance_mm = p.maxDistance;
+    r.def().forceCutoff_uN = p.cutoff;
+}
+
+QString machineName()
+{
+    QFile f(QStringLiteral("/proc/cpuinfo"));
+    if (f.open(QIODevice::ReadOnly))
+        for (const QByteArray& line : f.readAll().split('\n'))
+            if (line.startsWith("model name")) return QString::fromLatin1(line.mid(line.indexOf(':') + 1).trimmed());
+    return QStringLiteral("unknown");
+}
+
+double loadAverage()
+{
+    QFile f(QStringLiteral("/proc/loadavg"));
+    if (!f.open(QIODevice::ReadOnly)) return -1.0;
+    return f.readAll().split(' ').value(0).toDouble();
+}
+
+int run(const BenchArgs& args)
+{
+    QStringList a = args.args;
+    const bool quick = a.removeAll(QStringLiteral("--quick")) > 0;
+    const bool noCache = a.removeAll(QStringLiteral("--no-cache")) > 0;
+    QString plotPath, cacheDir = QDir::temp().filePath(QStringLiteral("microsim-bench-cache"));
+    for (int i = 0; i < a.size(); ++i) {
+        if (a[i] == QLatin1String("--plot") && i + 1 < a.size()) plotPath = a[++i];
+        else if (a[i] == QLatin1String("--cache") && i + 1 < a.size()) cacheDir = a[++i];
+        else {
+            std::fprintf(stderr, "bench tissue: unknown option '%s'\n"
+                                 "usage: microsim-cli bench tissue [--json] [--quick] [--plot FILE.svg] [--cache DIR | --no-cache]\n",
+                         qPrintable(a[i]));
+            return 2;
+        }
+    }
+    if (noCache) cacheDir.clear();
+    QTextStream err(stderr);
+    const QList<int> sizes = quick ? QList<int>{1000, 3000} : QList<int>{1000, 3000, 10000};
+    const QList<double> budgets{2.0, 10.0, 33.0};
+    const QList<double> deltas{0.2, 1.0};
+    const double load0 = loadAverage();
+    QElapsedTimer wall;
+    wall.start();
+
+    QJsonArray rows, refInfo;
+    std::vector<Curve> curves;
+    for (int size : sizes) {
+        simcore::PcgNewtonSolver* pcgPtr = nullptr;
+        std::unique_ptr<simcore::PcgNewtonSolver> pcg;
+        std::unique_ptr<simcore::RelaxationSolver> relax;
+        std::unique_ptr<simcore::NewtonSolver> direct;
+        std::vector<RelaxParams> tuned(budgets.size());
+        for (double delta : deltas) {
+            const Scenario sc(size, delta);
+            err << "tissue: " << sc.nodes() << " nodes, delta " << delta << " R: references..." << Qt::endl;
+            const References refs = computeReferences(sc, cacheDir);
+            refInfo.append(QJsonObject{{"nodes", sc.nodes()}, {"delta", delta}, {"worst_relative_residual", refs.worstResidual},
+                                       {"cached", refs.fromCache}, {"seconds", refs.seconds}});
+            if (!pcg) {
+                const auto t0 = Clock::now();
+                pcg = std::make_unique<simcore::PcgNewtonSolver>(sc.vessel.mesh, kGravity);
+                pcgPtr = pcg.get();
+                err << "tissue: newton-pcg factor " << msSince(t0) << " ms, " << pcg->factorNonZeros() << " nonzeros" << Qt::endl;
+                relax = std::make_unique<simcore::RelaxationSolver>(sc.vessel.mesh, kGravity);
+                direct = std::make_unique<simcore::NewtonSolver>(sc.vessel.mesh, kGravity);
+            }
+            // The paper's relaxation at its best: alpha searched per mesh, distance
+            // limit and force cutoff per budget (tuned at delta = 0.2 R, reused at 1 R).
+            if (delta == deltas.first()) {
+                RelaxParams best;
+                double bestErr = 1e300;
+                for (double as : {0.5, 1.0, 1.5, 1.9}) {
+                    RelaxParams p;
+                    p.alphaScale = as;
+                    setRelax(*relax, p);
+                    const double e = track(sc, refs, *relax, 10.0).meanError;
+                    if (std::isfinite(e) && e < bestErr) bestErr = e, best = p;
+                }
+                const double R = sc.def.outerRadius_mm;
+                for (int b = 0; b < budgets.size(); ++b) {
+                    RelaxParams bp = best;
+                    double be = 1e300;
+                    for (double dist : {std::numeric_limits<double>::infinity(), 4.0 * R, 2.0 * R})
+                        for (double cut : quick ? std::vector<double>{0.0, 1.0} : std::vector<double>{0.0, 0.1, 1.0}) {
+                            RelaxParams p = best;
+                            p.maxDistance = dist;
+                            p.cutoff = cut;
+                            setRelax(*relax, p);
+                            const double e = track(sc, refs, *relax, budgets[b]).meanError;
+                            if (std::isfinite(e) && e < be) be = e, bp = p;
+                        }
+                    tuned[b] = bp;
+                }
+            }
+            for (int b = 0; b < budgets.size(); ++b) {
+                const double budget = budgets[b];
+                setRelax(*relax, tuned[b]);
+                const Tracking tr = track(sc, refs, *relax, budget);
+                const Tracking tp = track(sc, refs, *pcgPtr, budget);
+                auto row = [&](const char* name, const Tracking& t, QJsonObject params) {
+                    QJsonObject r{{"solver", name}, {"nodes", sc.nodes()}, {"budget_ms", budget}, {"delta", delta},
+                                  {"mean_error", t.meanError}, {"worst_error", t.worstError},
+                                  {"default", QString::fromLatin1(name) == QLatin1String(kDefaultSolver)},
+                                  {"mean_residual", t.meanResidual}, {"frame_ms", t.meanFrameMs}, {"worst_frame_ms", t.worstFrameMs},
+                                  {"iterations_per_frame", t.meanIterations}, {"params", params}};
+                    if (&t != &tr) r.insert("relaxation_error_ratio", tr.meanError / std::max(t.meanError, 1e-300));
+                    return r;
+                };
+                rows.append(row("relaxation", tr,
+                                QJsonObject{{"alpha_scale", tuned[b].alphaScale}, {"alpha_mm_per_uN", relax->alpha()},
+                                            {"max_distance_mm", std::isfinite(tuned[b].maxDistance) ? QJsonValue(tuned[b].maxDistance) : QJsonValue()},
+                                            {"force_cutoff_uN", tuned[b].cutoff}, {"breadth_first", true}}));
+                rows.append(row(kDefaultSolver, tp, QJsonObject{{"cg_iterations", pcgPtr->def().cgIterations},
+                                                                {"predictor", pcgPtr->def().predictor}}));
+                err << "tissue: " << sc.nodes() << " nodes delta " << delta << " budget " << budget << " ms: relaxation "
+                    << tr.meanError << ", newton-pcg " << tp.meanError << Qt::endl;
+            }
+            // Time to reach 10 %, 1 %, 0.1 % from a cold start at the final grab.
+            const QString tag = QStringLiteral("%1 nodes, delta %2 R").arg(sc.nodes()).arg(delta);
+            setRelax(*relax, tuned.back());
+            const double cap = quick ? 1500.0 : 4000.0;
+            std::vector<std::pair<const char*, Curve>> cs;
+            cs.emplace_back("relaxation", convergence(sc, refs, *relax, cap, QStringLiteral("relaxation, ") + tag));
+            cs.emplace_back(kDefaultSolver, convergence(sc, refs, *pcgPtr, cap, QStringLiteral("newton-pcg, ") + tag));
+            cs.emplace_back("newton-direct", convergence(sc, refs, *direct, quick ? 3000.0 : 20000.0, QStringLiteral("newton-direct, ") + tag));
+            for (auto& [name, c] : cs) {
+                const double t10 = timeTo(c, 0.1), t1 = timeTo(c, 0.01), t01 = timeTo(c, 0.001);
+                for (qsizetype i = 0; i < rows.size(); ++i) {
+                    QJsonObject r = rows[i].toObject();
+                    if (r["solver"].toString() == QLatin1String(name) && r["nodes"].toInt() == sc.nodes() && r["delta"].toDouble() == delta) {
+                        r.insert("time_to_10pct_ms", jsonMs(t10));
+                        r.insert("time_to_1pct_ms", jsonMs(t1));
+                        r.insert("time_to_0p1pct_ms", jsonMs(t01));
+                        rows[i] = r;
+                    }
+                }
+                if (QLatin1String(name) == QLatin1String("newton-direct"))
+                    rows.append(QJsonObject{{"solver", name}, {"nodes", sc.nodes()}, {"budget_ms", QJsonValue()}, {"delta", delta},
+                                            {"default", false}, {"note", "converged reference solver; one iteration exceeds every budget"},
+                                            {"time_to_10pct_ms", jsonMs(t10)}, {"time_to_1pct_ms", jsonMs(t1)}, {"time_to_0p1pct_ms", jsonMs(t01)}});
+                curves.push_back(c);
+            }
+        }
+    }
+    if (!plotPath.isEmpty()) writePlot(plotPath, curves, machineName());
+
+    const QJsonObject machine{{"cpu", machineName()}, {"logical_cpus", QThread::idealThreadCount()},
+                              {"load_average_start", load0}, {"load_average_end", loadAverage()},
+                              {"note", "shared machine: other builds ran at the same time"}};
+    if (args.json) {
+        QJsonArray jc;
+        for (const auto& c : curves) {
+            QJsonArray pts;
+            for (const auto& p : c.points) pts.append(QJsonArray{p.first, p.second});
+            jc.append(QJsonObject{{"label", c.label}, {"points", pts}});
+        }
+        const QJsonObject doc{{"benchmark", "tissue"}, {"frames", 30}, {"quick", quick}, {"machine", machine},
+                              {"default_solver", kDefaultSolver}, {"references", refInfo}, {"rows", rows},
+                              {"curves", jc}, {"seconds", wall.elapsed() / 1000.0}};
+        std::fputs(QJsonDocument(doc).toJson(QJsonDocument::Indented).constData(), stdout);
+    } else {
+        QTextStream out(stdout);
+        out << "Machine: " << machine["cpu"].toString() << ", " << QThread::idealThreadCount() << " logical CPUs, load "
+            << load0 << " (shared)\n\n";
+        out << "| solver | nodes | delta/R | budget ms | mean error | worst error | residual | iters/frame | time to 10/1/0.1 % (ms) |\n";
+        out << "|---|---|---|---|---|---|---|---|---|\n";
+        auto f = [](const QJsonValue& v) { return v.isNull() || v.isUndefined() ? QStringLiteral("-") : QString::number(v.toDouble(), 'g', 3); };
+        for (const auto& v : rows) {
+            const QJsonObject r = v.toObject();
+            out << "| " << r["solver"].toString() << (r["default"].toBool() ? " (default)" : "") << " | " << r["nodes"].toInt()
+                << " | " << r["delta"].toDouble() << " | " << f(r["budget_ms"]) << " | " << f(r["mean_error"]) << " | "
+                << f(r["worst_error"]) << " | " << f(r["mean_residual"]) << " | " << f(r["iterations_per_frame"]) << " | "
+                << f(r["time_to_10pct_ms"]) << " / " << f(r["time_to_1pct_ms"]) << " / " << f(r["time_to_0p1pct_ms"]) << " |\n";
+        }
+        out << "\nTotal " << wall.elapsed() / 1000.0 << " s\n";
+    }
+    return 0;
+}
+
+const BenchRegistration reg{{"tissue", "quasi-static vessel solvers: error vs per-frame budget (issue 3)", &run}};
+
+}  // namespace
+}  // namespace microsim::bench::tissue

@@ -1,0 +1,126 @@
+#include "bench_tissue_scenario.h"
+
+#include <simcore/tissue/quasi_static.h>
+
+#include <QCryptographicHash>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+
+#include <algorithm>
+
+namespace microsim::bench::tissue {
+
+using simcore::Vec3;
+
+namespace {
+const Vec3 kGravity(0.0, 0.0, -9810.0);
+}
+
+Scenario::Scenario(int approxNodes, double fraction)
+    : def(simcore::vesselPreset(approxNodes)), deltaFraction(fraction)
+{
+    def.clampStart = def.clampEnd = true;
+    vessel = simcore::buildVessel(def);
+    delta_mm = fraction * def.outerRadius_mm;
+    const auto& L = vessel.layout;
+    const int R = def.rings, N = def.nodesPerRing;
+    auto patch = [&](int ring, int k) {
+        return std::vector<int>{L.node(0, ring, k), L.node(0, ring, (k + 1) % N), L.node(0, ring, (k + N - 1) % N),
+                                L.node(0, ring - 1, k), L.node(0, ring + 1, k)};
+    };
+    grab1 = patch(R / 2, 0);
+    grab2 = patch(R / 4, N / 4);
+    auto outward = [&](int node) {
+        Vec3 p = vessel.mesh.restPositions[node];
+        p.x() = 0.0;
+        return p.normalized();
+    };
+    dir1 = outward(grab1[0]);
+    dir2 = outward(grab2[0]);
+}
+
+void Scenario::apply(simcore::MassSpringState& s, int frame) const
+{
+    const auto& rest = vessel.mesh.restPositions;
+    const double t1 = std::min(1.0, double(frame) / frames);
+    for (int a : grab1) {
+        s.held[a] = 1;
+        s.positions[a] = rest[a] + t1 * delta_mm * dir1;
+    }
+    if (frame >= secondGrabFrame) {
+        const double t2 = double(frame - secondGrabFrame) / (frames - secondGrabFrame);
+        for (int a : grab2) {
+            s.held[a] = 1;
+            s.positions[a] = rest[a] + t2 * delta_mm * dir2;
+        }
+    }
+}
+
+double Scenario::error(const simcore::MassSpringState& s, const std::vector<Vec3>& ref) const
+{
+    double e = 0.0;
+    for (std::size_t a = 0; a < ref.size(); ++a) e = std::max(e, (s.positions[a] - ref[a]).squaredNorm());
+    return std::sqrt(e) / delta_mm;
+}
+
+namespace {
+
+QString cacheKey(const Scenario& sc)
+{
+    const auto& d = sc.def;
+    const QString text = QStringLiteral("v2 %1 %2 %3 %4 %5 %6 %7 %8 %9 %10 %11")
+                             .arg(d.outerRadius_mm, 0, 'g', 17).arg(d.wallThickness_mm, 0, 'g', 17)
+                             .arg(d.length_mm, 0, 'g', 17).arg(d.rings).arg(d.nodesPerRing)
+                             .arg(d.youngsModulus_MPa, 0, 'g', 17).arg(d.stiffening, 0, 'g', 17)
+                             .arg(sc.delta_mm, 0, 'g', 17).arg(sc.frames).arg(sc.secondGrabFrame)
+                             .arg(d.density_g_per_mm3, 0, 'g', 17);
+    return QString::fromLatin1(QCryptographicHash::hash(text.toUtf8(), QCryptographicHash::Sha1).toHex().left(16));
+}
+
+}  // namespace
+
+References computeReferences(const Scenario& sc, const QString& cacheDir)
+{
+    References out;
+    const qint64 n = sc.nodes();
+    const QString path = cacheDir.isEmpty() ? QString()
+        : QDir(cacheDir).filePath(QStringLiteral("tissue-ref-%1-%2.bin").arg(n).arg(cacheKey(sc)));
+    if (!path.isEmpty()) {
+        QFile f(path);
+        if (f.open(QIODevice::ReadOnly) && f.size() == qint64(sizeof(double)) * (1 + n * 3 * sc.frames)) {
+            f.read(reinterpret_cast<char*>(&out.worstResidual), sizeof(double));
+            out.frames.assign(sc.frames, std::vector<Vec3>(n));
+            for (auto& fr : out.frames)
+                for (auto& p : fr) f.read(reinterpret_cast<char*>(p.data()), 3 * sizeof(double));
+            out.fromCache = true;
+            return out;
+        }
+    }
+    QElapsedTimer timer;
+    timer.start();
+    simcore::NewtonSolver newton(sc.vessel.mesh, kGravity);
+    simcore::PcgNewtonSolver start(sc.vessel.mesh, kGravity);  // a cheap start for each frame
+    simcore::MassSpringState s = simcore::restState(sc.vessel.mesh);
+    for (int f = 1; f <= sc.frames; ++f) {
+        sc.apply(s, f);
+        start.prepare(s);
+        start.iterate(s);
+        const double rel = newton.solve(s, 1e-10, 30);
+        out.worstResidual = std::max(out.worstResidual, rel);
+        out.frames.push_back(s.positions);
+    }
+    out.seconds = timer.elapsed() / 1000.0;
+    if (!path.isEmpty()) {
+        QDir().mkpath(cacheDir);
+        QFile f(path);
+        if (f.open(QIODevice::WriteOnly)) {
+            f.write(reinterpret_cast<const char*>(&out.worstResidual), sizeof(double));
+            for (const auto& fr : out.frames)
+                for (const auto& p : fr) f.write(reinterpret_cast<const char*>(p.data()), 3 * sizeof(double));
+        }
+    }
+    return out;
+}
+
+}  // namespace microsim::bench::tissue
