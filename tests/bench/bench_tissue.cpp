@@ -4,6 +4,9 @@
 #include "bench_registry.h"
 #include "bench_tissue_plot.h"
 #include "bench_tissue_scenario.h"
+#ifdef MICROSIM_HAVE_BULLET
+#include "bench_tissue_bullet.h"
+#endif
 
 #include <simcore/tissue/pcg_newton.h>
 #include <simcore/tissue/relaxation.h>
@@ -70,6 +73,40 @@ Tracking track(const Scenario& sc, const References& refs, simcore::QuasiStaticS
     }
     return t;
 }
+
+#ifdef MICROSIM_HAVE_BULLET
+Tracking trackBullet(const Scenario& sc, const References& refs, BulletPeer& peer, double budgetMs)
+{
+    peer.reset();
+    Tracking t;
+    double stepCost = 0.0;
+    MassSpringState s = simcore::restState(sc.vessel.mesh);
+    const simcore::ForceModel model(sc.vessel.mesh, kGravity);
+    for (int f = 1; f <= sc.frames; ++f) {
+        const auto t0 = Clock::now();
+        peer.apply(f);
+        int it = 0;
+        while (msSince(t0) + stepCost <= budgetMs) {
+            const auto ti = Clock::now();
+            peer.step();
+            const double c = msSince(ti);
+            stepCost = stepCost == 0.0 ? c : 0.8 * stepCost + 0.2 * c;
+            ++it;
+        }
+        const double frameMs = msSince(t0);
+        t.meanFrameMs += frameMs / sc.frames;
+        t.worstFrameMs = std::max(t.worstFrameMs, frameMs);
+        t.meanIterations += double(it) / sc.frames;
+        sc.apply(s, f);
+        peer.positions(s.positions);
+        const double e = sc.error(s, refs.frames[f - 1]);
+        t.meanError += e / sc.frames;
+        t.worstError = std::max(t.worstError, e);
+        t.meanResidual += model.residual(s).relative() / sc.frames;
+    }
+    return t;
+}
+#endif
 
 // Cold start at the last frame's grab: error against solver time.
 Curve convergence(const Scenario& sc, const References& refs, simcore::QuasiStaticSolver& solver, double capMs,
@@ -141,20 +178,26 @@ int run(const BenchArgs& args)
     QStringList a = args.args;
     const bool quick = a.removeAll(QStringLiteral("--quick")) > 0;
     const bool noCache = a.removeAll(QStringLiteral("--no-cache")) > 0;
+    int localSweeps = -1;
+    QList<int> sizesOption;
     QString plotPath, cacheDir = QDir::temp().filePath(QStringLiteral("microsim-bench-cache"));
     for (int i = 0; i < a.size(); ++i) {
         if (a[i] == QLatin1String("--plot") && i + 1 < a.size()) plotPath = a[++i];
         else if (a[i] == QLatin1String("--cache") && i + 1 < a.size()) cacheDir = a[++i];
+        else if (a[i] == QLatin1String("--local-sweeps") && i + 1 < a.size()) localSweeps = a[++i].toInt();
+        else if (a[i] == QLatin1String("--sizes") && i + 1 < a.size()) {
+            for (const QString& v : a[++i].split(QLatin1Char(','))) sizesOption.append(v.toInt());
+        }
         else {
             std::fprintf(stderr, "bench tissue: unknown option '%s'\n"
-                                 "usage: microsim-cli bench tissue [--json] [--quick] [--plot FILE.svg] [--cache DIR | --no-cache]\n",
+                                 "usage: microsim-cli bench tissue [--json] [--quick] [--plot FILE.svg] [--cache DIR | --no-cache] [--sizes 1000,3000,...] [--local-sweeps N]\n",
                          qPrintable(a[i]));
             return 2;
         }
     }
     if (noCache) cacheDir.clear();
     QTextStream err(stderr);
-    const QList<int> sizes = quick ? QList<int>{1000, 3000} : QList<int>{1000, 3000, 10000};
+    const QList<int> sizes = !sizesOption.isEmpty() ? sizesOption : quick ? QList<int>{1000, 3000} : QList<int>{1000, 3000, 10000};
     const QList<double> budgets{2.0, 10.0, 33.0};
     const QList<double> deltas{0.2, 1.0};
     const double load0 = loadAverage();
@@ -169,6 +212,9 @@ int run(const BenchArgs& args)
         std::unique_ptr<simcore::RelaxationSolver> relax;
         std::unique_ptr<simcore::NewtonSolver> direct;
         std::vector<RelaxParams> tuned(budgets.size());
+#ifdef MICROSIM_HAVE_BULLET
+        std::unique_ptr<BulletPeer> bullet;
+#endif
         for (double delta : deltas) {
             const Scenario sc(size, delta);
             err << "tissue: " << sc.nodes() << " nodes, delta " << delta << " R: references..." << Qt::endl;
@@ -178,6 +224,7 @@ int run(const BenchArgs& args)
             if (!pcg) {
                 const auto t0 = Clock::now();
                 pcg = std::make_unique<simcore::PcgNewtonSolver>(sc.vessel.mesh, kGravity);
+                if (localSweeps >= 0) pcg->def().localSweeps = localSweeps;
                 pcgPtr = pcg.get();
                 err << "tissue: newton-pcg factor " << msSince(t0) << " ms, " << pcg->factorNonZeros() << " nonzeros" << Qt::endl;
                 relax = std::make_unique<simcore::RelaxationSolver>(sc.vessel.mesh, kGravity);
@@ -188,7 +235,7 @@ int run(const BenchArgs& args)
             if (delta == deltas.first()) {
                 RelaxParams best;
                 double bestErr = 1e300;
-                for (double as : {0.5, 1.0, 1.5, 1.9}) {
+                for (double as : {1.0, 2.0, 4.0, 8.0}) {
                     RelaxParams p;
                     p.alphaScale = as;
                     setRelax(*relax, p);
@@ -230,9 +277,18 @@ int run(const BenchArgs& args)
                                             {"max_distance_mm", std::isfinite(tuned[b].maxDistance) ? QJsonValue(tuned[b].maxDistance) : QJsonValue()},
                                             {"force_cutoff_uN", tuned[b].cutoff}, {"breadth_first", true}}));
                 rows.append(row(kDefaultSolver, tp, QJsonObject{{"cg_iterations", pcgPtr->def().cgIterations},
-                                                                {"predictor", pcgPtr->def().predictor}}));
+                                                                {"predictor", pcgPtr->def().predictor},
+                                                                {"local_sweeps", pcgPtr->def().localSweeps},
+                                                                {"local_depth", pcgPtr->def().localDepth}}));
                 err << "tissue: " << sc.nodes() << " nodes delta " << delta << " budget " << budget << " ms: relaxation "
                     << tr.meanError << ", newton-pcg " << tp.meanError << Qt::endl;
+#ifdef MICROSIM_HAVE_BULLET
+                if (!bullet) bullet = std::make_unique<BulletPeer>(sc);
+                else bullet->rebind(sc);
+                const Tracking tb = trackBullet(sc, refs, *bullet, budget);
+                rows.append(row("bullet-softbody", tb, QJsonObject{{"piterations", bullet->iterationsPerStep()},
+                                                                 {"substep_s", 1.0 / 300.0}, {"kDP", 0.2}, {"kLST", 1.0}}));
+#endif
             }
             // Time to reach 10 %, 1 %, 0.1 % from a cold start at the final grab.
             const QString tag = QStringLiteral("%1 nodes, delta %2 R").arg(sc.nodes()).arg(delta);

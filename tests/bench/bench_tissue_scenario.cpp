@@ -8,6 +8,8 @@
 #include <QFile>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace microsim::bench::tissue {
 
@@ -60,7 +62,11 @@ void Scenario::apply(simcore::MassSpringState& s, int frame) const
 double Scenario::error(const simcore::MassSpringState& s, const std::vector<Vec3>& ref) const
 {
     double e = 0.0;
-    for (std::size_t a = 0; a < ref.size(); ++a) e = std::max(e, (s.positions[a] - ref[a]).squaredNorm());
+    for (std::size_t a = 0; a < ref.size(); ++a) {
+        const double d = (s.positions[a] - ref[a]).squaredNorm();
+        if (!std::isfinite(d)) return std::numeric_limits<double>::infinity();  // a diverged solver
+        e = std::max(e, d);
+    }
     return std::sqrt(e) / delta_mm;
 }
 
@@ -100,12 +106,17 @@ References computeReferences(const Scenario& sc, const QString& cacheDir)
     QElapsedTimer timer;
     timer.start();
     simcore::NewtonSolver newton(sc.vessel.mesh, kGravity);
-    simcore::PcgNewtonSolver start(sc.vessel.mesh, kGravity);  // a cheap start for each frame
+    // Inexact Newton (PCG) brings each frame close, exact Newton (direct) finishes
+    // it: the reference is defined by its residual, not by the solver that got there.
+    simcore::PcgNewtonDef pd;
+    pd.cgIterations = 10;
+    pd.cgTolerance = 1e-5;
+    simcore::PcgNewtonSolver start(sc.vessel.mesh, kGravity, pd);
     simcore::MassSpringState s = simcore::restState(sc.vessel.mesh);
     for (int f = 1; f <= sc.frames; ++f) {
         sc.apply(s, f);
         start.prepare(s);
-        start.iterate(s);
+        for (int k = 0; k < 8 && start.model().residual(s).relative() > 1e-8; ++k) start.iterate(s);
         const double rel = newton.solve(s, 1e-10, 30);
         out.worstResidual = std::max(out.worstResidual, rel);
         out.frames.push_back(s.positions);

@@ -7,8 +7,12 @@
 
 namespace simcore {
 
+// Double precision: a float factor made the triangular solves ~1.7x faster at 1k
+// nodes but the Woodbury elimination of held nodes lost its exactness (PCG then
+// stalled near 1e-6 of delta).
 struct PcgNewtonSolver::Factor {
     Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt;
+    Eigen::VectorXd solve(const Eigen::VectorXd& r) const { return llt.solve(r); }
 };
 
 PcgNewtonSolver::PcgNewtonSolver(const MassSpringTemplate& mesh, const Vec3& gravity, const PcgNewtonDef& def)
@@ -30,6 +34,46 @@ PcgNewtonSolver::PcgNewtonSolver(const MassSpringTemplate& mesh, const Vec3& gra
     }
     heldMask_ = Eigen::VectorXd::Ones(3 * dofCount_);
     lastX_ = mesh.restPositions;
+    const std::size_t n = mesh.nodeCount();
+    adjStart_.assign(n + 1, 0);
+    for (const auto& l : mesh.links) {
+        ++adjStart_[l[0] + 1];
+        ++adjStart_[l[1] + 1];
+    }
+    for (std::size_t a = 0; a < n; ++a) adjStart_[a + 1] += adjStart_[a];
+    adjNode_.resize(adjStart_[n]);
+    adjLink_.resize(adjStart_[n]);
+    std::vector<int> fill(adjStart_.begin(), adjStart_.end() - 1);
+    for (std::size_t l = 0; l < mesh.linkCount(); ++l) {
+        const int a = mesh.links[l][0], b = mesh.links[l][1];
+        adjNode_[fill[a]] = b;
+        adjLink_[fill[a]++] = static_cast<int>(l);
+        adjNode_[fill[b]] = a;
+        adjLink_[fill[b]++] = static_cast<int>(l);
+    }
+}
+
+void PcgNewtonSolver::smoothNearHeld(MassSpringState& s) const
+{
+    const auto& m = model_.mesh();
+    const Vec3 g = model_.gravity();
+    for (int sweep = 0; sweep < def_.localSweeps; ++sweep)
+        for (int a : nearHeld_) {
+            Vec3 f = m.masses[a] * g;
+            Eigen::Matrix3d k = Eigen::Matrix3d::Zero();
+            for (int e = adjStart_[a]; e < adjStart_[a + 1]; ++e) {
+                const int l = adjLink_[e];
+                if (s.broken[l]) continue;
+                const Vec3 d = s.positions[adjNode_[e]] - s.positions[a];
+                const double len = d.norm();
+                const LinkTension t = model_.tension(l, len);
+                const Vec3 u = d / len;
+                f += t.tension * u;
+                const double geo = std::max(t.tension / len, 0.0);
+                k += (t.slope - geo) * u * u.transpose() + geo * Eigen::Matrix3d::Identity();
+            }
+            s.positions[a] += k.ldlt().solve(f);
+        }
 }
 
 PcgNewtonSolver::~PcgNewtonSolver() = default;
@@ -58,12 +102,36 @@ void PcgNewtonSolver::predict(MassSpringState& s)
     const Eigen::VectorXd dx = w_ * capacitance_.solve(du);
     for (std::size_t a = 0; a < s.positions.size(); ++a)
         if (dof_[a] >= 0 && !s.held[a]) s.positions[a] += dx.segment<3>(3 * dof_[a]);
+    smoothNearHeld(s);
     lastX_ = s.positions;
 }
 
 void PcgNewtonSolver::updateConstraints(const MassSpringState& s)
 {
     cachedHeld_ = s.held;
+    // Breadth-first from the held nodes, localDepth links deep.
+    {
+        const auto& m = model_.mesh();
+        std::vector<int> level(m.nodeCount(), -1), frontier;
+        for (std::size_t a = 0; a < m.nodeCount(); ++a)
+            if (s.held[a]) {
+                level[a] = 0;
+                frontier.push_back(static_cast<int>(a));
+            }
+        nearHeld_.clear();
+        for (int depth = 1; depth <= def_.localDepth && !frontier.empty(); ++depth) {
+            std::vector<int> next;
+            for (int a : frontier)
+                for (int e = adjStart_[a]; e < adjStart_[a + 1]; ++e) {
+                    const int b = adjNode_[e];
+                    if (level[b] >= 0 || m.fixed[b] || s.held[b]) continue;
+                    level[b] = depth;
+                    next.push_back(b);
+                    nearHeld_.push_back(b);
+                }
+            frontier = std::move(next);
+        }
+    }
     // Constraint change: E selects the held dofs; W = K0^-1 E and the capacitance
     // S = E^T W make the preconditioner the exact inverse of K0 restricted to the free
     // dofs (Woodbury), without refactoring.
@@ -90,7 +158,7 @@ void PcgNewtonSolver::updateConstraints(const MassSpringState& s)
 
 void PcgNewtonSolver::applyPreconditioner(const Eigen::VectorXd& r, Eigen::VectorXd& z) const
 {
-    z = factor_->llt.solve(r);
+    z = factor_->solve(r);
     if (!heldDofs_.empty()) {
         Eigen::VectorXd zh(heldDofs_.size());
         for (std::size_t k = 0; k < heldDofs_.size(); ++k) zh[k] = z[heldDofs_[k]];

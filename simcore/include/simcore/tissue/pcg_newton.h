@@ -15,10 +15,16 @@
 namespace simcore {
 
 struct PcgNewtonDef {
+    // 2 measured best in the tracking benchmark: 1 (one preconditioner application
+    // with an exact step length) fits tight budgets more often but converges linearly.
     int cgIterations = 2;          // conjugate-gradient iterations per Newton iteration at most
     double cgTolerance = 1e-3;     // stop CG when the residual fell by this factor
     int lineSearchSteps = 3;       // halvings when a Newton step raises the residual
     bool predictor = true;         // linear response to the held nodes' motion at each prepare()
+    // After the predictor, nonlinear block Gauss-Seidel sweeps (x_i += K_ii^-1 f_i) over
+    // the nodes within localDepth links of a held node, where stiffening concentrates.
+    int localSweeps = 0;           // sweeps per prepare()
+    int localDepth = 3;            // links from the nearest held node
 };
 
 class PcgNewtonSolver final : public QuasiStaticSolver {
@@ -40,6 +46,7 @@ private:
     struct Factor;
     void updateConstraints(const MassSpringState& state);
     void predict(MassSpringState& state);
+    void smoothNearHeld(MassSpringState& state) const;
     void applyPreconditioner(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
     void applyStiffness(const Eigen::VectorXd& p, Eigen::VectorXd& y) const;
     void residual(const MassSpringState& s, Eigen::VectorXd& r) const;
@@ -55,6 +62,8 @@ private:
     std::vector<Eigen::Matrix3d> blocks_;
     Eigen::VectorXd heldMask_;             // 0 on held dofs, 1 elsewhere
     std::vector<Vec3> lastX_;              // positions when the solver last finished
+    std::vector<int> adjStart_, adjNode_, adjLink_;  // CSR node -> (neighbour, link)
+    std::vector<int> nearHeld_;            // free nodes within localDepth links of a held node
 };
 
 }  // namespace simcore
