@@ -20,6 +20,7 @@
 #include <QTextStream>
 #include <QThread>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -40,16 +41,41 @@ struct Tracking {
     double meanError = 0, worstError = 0, meanResidual = 0, meanFrameMs = 0, worstFrameMs = 0, meanIterations = 0;
 };
 
-// Runs the 30 frames from the rest shape. Each frame: place the grabs, prepare
-// (constraint updates, predictor), then iterate while the next iteration is
-// expected to fit the budget (running estimate of an iteration's cost; zero
-// iterations when even one does not fit).
-Tracking track(const Scenario& sc, const References& refs, simcore::QuasiStaticSolver& solver, double budgetMs)
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// Cost of one work unit: median of 5 on the first frame, measured before tracking
+// so that one slow sample (a shared machine) cannot starve a whole run.
+double unitCost(const Scenario& sc, simcore::QuasiStaticSolver& solver)
 {
     MassSpringState s = simcore::restState(sc.vessel.mesh);
     if (auto* p = dynamic_cast<simcore::PcgNewtonSolver*>(&solver)) p->resetWarmStart(s);
+    sc.apply(s, 1);
+    solver.prepare(s);
+    std::vector<double> c;
+    for (int k = 0; k < 5; ++k) {
+        const auto t0 = Clock::now();
+        solver.iterate(s);
+        c.push_back(msSince(t0));
+    }
+    return median(c);
+}
+
+// Runs the 30 frames from the rest shape. Each frame: place the grabs, prepare
+// (constraint updates, predictor), then iterate while the next iteration is
+// expected to fit the budget (median of the calibration and the last 8 measured
+// iteration costs; zero iterations when even one does not fit).
+Tracking track(const Scenario& sc, const References& refs, simcore::QuasiStaticSolver& solver, double budgetMs)
+{
+    const double calibrated = unitCost(sc, solver);
+    MassSpringState s = simcore::restState(sc.vessel.mesh);
+    if (auto* p = dynamic_cast<simcore::PcgNewtonSolver*>(&solver)) p->resetWarmStart(s);
     Tracking t;
-    double iterCost = 0.0;
+    std::vector<double> recent{calibrated};
+    double iterCost = calibrated;
     for (int f = 1; f <= sc.frames; ++f) {
         sc.apply(s, f);
         const auto t0 = Clock::now();
@@ -58,8 +84,9 @@ Tracking track(const Scenario& sc, const References& refs, simcore::QuasiStaticS
         while (msSince(t0) + iterCost <= budgetMs) {
             const auto ti = Clock::now();
             solver.iterate(s);
-            const double c = msSince(ti);
-            iterCost = iterCost == 0.0 ? c : 0.8 * iterCost + 0.2 * c;
+            recent.push_back(msSince(ti));
+            if (recent.size() > 9) recent.erase(recent.begin() + 1);  // keep the calibration
+            iterCost = median(recent);
             ++it;
         }
         const double frameMs = msSince(t0);
@@ -180,17 +207,20 @@ int run(const BenchArgs& args)
     const bool noCache = a.removeAll(QStringLiteral("--no-cache")) > 0;
     int localSweeps = -1;
     QList<int> sizesOption;
+    QList<double> deltasOption;
     QString plotPath, cacheDir = QDir::temp().filePath(QStringLiteral("microsim-bench-cache"));
     for (int i = 0; i < a.size(); ++i) {
         if (a[i] == QLatin1String("--plot") && i + 1 < a.size()) plotPath = a[++i];
         else if (a[i] == QLatin1String("--cache") && i + 1 < a.size()) cacheDir = a[++i];
         else if (a[i] == QLatin1String("--local-sweeps") && i + 1 < a.size()) localSweeps = a[++i].toInt();
-        else if (a[i] == QLatin1String("--sizes") && i + 1 < a.size()) {
+        else if (a[i] == QLatin1String("--deltas") && i + 1 < a.size()) {
+            for (const QString& v : a[++i].split(QLatin1Char(','))) deltasOption.append(v.toDouble());
+        } else if (a[i] == QLatin1String("--sizes") && i + 1 < a.size()) {
             for (const QString& v : a[++i].split(QLatin1Char(','))) sizesOption.append(v.toInt());
         }
         else {
             std::fprintf(stderr, "bench tissue: unknown option '%s'\n"
-                                 "usage: microsim-cli bench tissue [--json] [--quick] [--plot FILE.svg] [--cache DIR | --no-cache] [--sizes 1000,3000,...] [--local-sweeps N]\n",
+                                 "usage: microsim-cli bench tissue [--json] [--quick] [--plot FILE.svg] [--cache DIR | --no-cache] [--sizes 1000,3000,...] [--deltas 0.2,1] [--local-sweeps N]\n",
                          qPrintable(a[i]));
             return 2;
         }
@@ -199,7 +229,7 @@ int run(const BenchArgs& args)
     QTextStream err(stderr);
     const QList<int> sizes = !sizesOption.isEmpty() ? sizesOption : quick ? QList<int>{1000, 3000} : QList<int>{1000, 3000, 10000};
     const QList<double> budgets{2.0, 10.0, 33.0};
-    const QList<double> deltas{0.2, 1.0};
+    const QList<double> deltas = deltasOption.isEmpty() ? QList<double>{0.2, 1.0} : deltasOption;
     const double load0 = loadAverage();
     QElapsedTimer wall;
     wall.start();
@@ -235,7 +265,7 @@ int run(const BenchArgs& args)
             if (delta == deltas.first()) {
                 RelaxParams best;
                 double bestErr = 1e300;
-                for (double as : {1.0, 2.0, 4.0, 8.0}) {
+                for (double as : {0.5, 1.0, 1.5, 1.9}) {  // stable below 2 (tst_tissue_quasi_static)
                     RelaxParams p;
                     p.alphaScale = as;
                     setRelax(*relax, p);

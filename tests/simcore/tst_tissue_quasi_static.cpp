@@ -137,7 +137,7 @@ void TstTissueQuasiStatic::vesselGrabMatchesReference()
     const Grab g = smallVesselGrab();
     const MassSpringState ref = reference(g, false);
     auto qs = makeQuasiStaticSolver(solver.toStdString(), g.vessel.mesh, kGravity);
-    if (auto* r = dynamic_cast<RelaxationSolver*>(qs.get())) r->def().alphaScale = 4.0;  // best of the benchmark's search
+    if (auto* r = dynamic_cast<RelaxationSolver*>(qs.get())) r->def().alphaScale = 4.0;  // converges faster here than at the bound
     MassSpringState s = restState(g.vessel.mesh);
     hold(s, g, g.nodes, Vec3::UnitZ());
     const double start = maxDistance(s.positions, ref.positions) / g.delta;
