@@ -1,0 +1,69 @@
+#pragma once
+// Fast global quasi-static solver (the vessels' default): warm-started inexact
+// Newton whose linear systems are solved by conjugate gradients preconditioned with
+// a sparse Cholesky factor of the rest stiffness, computed once per template.
+// Holding or releasing nodes does not refactor: the factor covers every non-fixed
+// node and the held ones are eliminated by a small capacitance (Woodbury) matrix.
+// Each frame starts with a predictor: the free nodes take the rest-stiffness response
+// W S^-1 du to the held nodes' motion du since the previous frame (O(nodes x held),
+// no solve), then Newton corrects the nonlinearity.
+#include <simcore/tissue/quasi_static.h>
+
+#include <Eigen/Dense>
+#include <memory>
+
+namespace simcore {
+
+struct PcgNewtonDef {
+    // 2 measured best in the tracking benchmark: 1 (one preconditioner application
+    // with an exact step length) fits tight budgets more often but converges linearly.
+    int cgIterations = 2;          // conjugate-gradient iterations per Newton iteration at most
+    double cgTolerance = 1e-3;     // stop CG when the residual fell by this factor
+    int lineSearchSteps = 3;       // halvings when a Newton step raises the residual
+    bool predictor = true;         // linear response to the held nodes' motion at each prepare()
+    // After the predictor, nonlinear block Gauss-Seidel sweeps (x_i += K_ii^-1 f_i) over
+    // the nodes within localDepth links of a held node, where stiffening concentrates.
+    int localSweeps = 0;           // sweeps per prepare()
+    int localDepth = 3;            // links from the nearest held node
+};
+
+class PcgNewtonSolver final : public QuasiStaticSolver {
+public:
+    PcgNewtonSolver(const MassSpringTemplate& mesh, const Vec3& gravity_mm_per_s2, const PcgNewtonDef& def = {});
+    ~PcgNewtonSolver() override;
+    std::string name() const override { return "newton-pcg"; }
+    void prepare(MassSpringState& state) override;
+    void iterate(MassSpringState& state) override;
+    PcgNewtonDef& def() { return def_; }
+    // Nonzeros of the Cholesky factor (cost of one preconditioner application).
+    long factorNonZeros() const;
+    // The predictor measures the held nodes' motion from the positions the solver
+    // last left (initially the rest shape); call this when the state was changed
+    // behind the solver's back.
+    void resetWarmStart(const MassSpringState& state) { lastX_ = state.positions; }
+
+private:
+    struct Factor;
+    void updateConstraints(const MassSpringState& state);
+    void predict(MassSpringState& state);
+    void smoothNearHeld(MassSpringState& state) const;
+    void applyPreconditioner(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
+    void applyStiffness(const Eigen::VectorXd& p, Eigen::VectorXd& y) const;
+    void residual(const MassSpringState& s, Eigen::VectorXd& r) const;
+
+    PcgNewtonDef def_;
+    std::unique_ptr<Factor> factor_;
+    std::vector<int> dof_;                 // node -> dof block over non-fixed nodes (-1 fixed)
+    int dofCount_ = 0;
+    std::vector<int> heldDofs_;            // scalar dofs held in the current frame
+    Eigen::MatrixXd w_;                    // K0^-1 E
+    Eigen::LLT<Eigen::MatrixXd> capacitance_;  // E^T K0^-1 E
+    std::vector<std::uint8_t> cachedHeld_;
+    std::vector<Eigen::Matrix3d> blocks_;
+    Eigen::VectorXd heldMask_;             // 0 on held dofs, 1 elsewhere
+    std::vector<Vec3> lastX_;              // positions when the solver last finished
+    std::vector<int> adjStart_, adjNode_, adjLink_;  // CSR node -> (neighbour, link)
+    std::vector<int> nearHeld_;            // free nodes within localDepth links of a held node
+};
+
+}  // namespace simcore
