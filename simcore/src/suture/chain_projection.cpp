@@ -1,0 +1,151 @@
+#include "chain_projection.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace simcore::detail {
+
+namespace {
+
+Vec3 unitOr(const Vec3& v, const Vec3& fallback)
+{
+    const double n = v.norm();
+    return n > 1e-300 ? Vec3(v / n) : fallback;
+}
+
+// Follow-the-leader sweeps (FABRIK between two pinned nodes): every pass is
+// exact but the last edge, so it converges from any start where Newton may not.
+void sweepRuns(std::vector<Vec3>& x, const std::vector<double>& rest, const std::vector<double>& invMass, int first, int last)
+{
+    for (int a = first; a <= last;) {
+        if (invMass[a] <= 0) {
+            ++a;
+            continue;
+        }
+        int b = a;
+        while (b + 1 <= last && invMass[b + 1] > 0) ++b;
+        const bool left = a > first, right = b < last;
+        auto up = [&](int from, int to) {
+            for (int i = from; i <= to; ++i) x[i] = x[i - 1] + rest[i - 1] * unitOr(x[i] - x[i - 1], Vec3::UnitX());
+        };
+        auto down = [&](int from, int to) {
+            for (int i = from; i >= to; --i) x[i] = x[i + 1] + rest[i] * unitOr(x[i] - x[i + 1], Vec3::UnitX());
+        };
+        if (left && right) {
+            for (int pass = 0; pass < 400; ++pass) {
+                up(a, b);
+                down(b, a);
+                if (std::abs((x[a] - x[a - 1]).norm() / rest[a - 1] - 1.0) < 1e-12) break;
+            }
+        } else if (left) {
+            up(a, b);
+        } else if (right) {
+            down(b, a);
+        } else {
+            const int mid = (a + b) / 2;
+            up(mid + 1, b);
+            down(mid - 1, a);
+        }
+        a = b + 1;
+    }
+}
+
+double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::vector<double>& invMass, int first, int last,
+              ChainProjectionWork& w, int maxIterations, double tolerance)
+{
+    const int m = last - first;  // edges
+    if (m <= 0) return 0.0;
+    w.d.resize(m);
+    w.diag.resize(m);
+    w.off.resize(m);
+    w.rhs.resize(m);
+    w.lambda.resize(m);
+    w.cp.resize(m);
+    double err = 0.0;
+    for (int it = 0; it <= maxIterations; ++it) {
+        err = 0.0;
+        for (int e = 0; e < m; ++e) {
+            const int i = first + e;
+            w.d[e] = x[i + 1] - x[i];
+            const double l = rest[i];
+            // C = (|d|^2 - l^2) / (2 l): its gradient is d / l, and |C| / l is the
+            // relative length error to first order.
+            const double c = (w.d[e].squaredNorm() - l * l) / (2.0 * l);
+            w.rhs[e] = c;
+            if (invMass[i] + invMass[i + 1] > 0) err = std::max(err, std::abs(c) / l);
+        }
+        if (err < tolerance || it == maxIterations) break;
+        for (int e = 0; e < m; ++e) {
+            const int i = first + e;
+            const double l = rest[i];
+            const double wsum = invMass[i] + invMass[i + 1];
+            if (wsum <= 0) {
+                w.diag[e] = 1.0;
+                w.rhs[e] = 0.0;
+                w.off[e] = 0.0;
+                continue;
+            }
+            // A tiny floor keeps collapsed edges (zero length) solvable.
+            w.diag[e] = wsum * std::max(w.d[e].squaredNorm() / (l * l), 1e-6);
+            w.off[e] = e + 1 < m ? -invMass[i + 1] * w.d[e].dot(w.d[e + 1]) / (l * rest[i + 1]) : 0.0;
+        }
+        // Rows of edges whose both nodes are pinned carry no coupling.
+        for (int e = 0; e + 1 < m; ++e)
+            if (invMass[first + e] + invMass[first + e + 1] <= 0 || invMass[first + e + 1] + invMass[first + e + 2] <= 0)
+                w.off[e] = 0.0;
+        // Thomas algorithm; the matrix is symmetric positive definite.
+        double b = w.diag[0];
+        w.cp[0] = w.off[0] / b;
+        w.lambda[0] = w.rhs[0] / b;
+        for (int e = 1; e < m; ++e) {
+            b = w.diag[e] - w.off[e - 1] * w.cp[e - 1];
+            w.cp[e] = w.off[e] / b;
+            w.lambda[e] = (w.rhs[e] - w.off[e - 1] * w.lambda[e - 1]) / b;
+        }
+        for (int e = m - 2; e >= 0; --e) w.lambda[e] -= w.cp[e] * w.lambda[e + 1];
+        // dx = -W J^T lambda; J^T lambda at node i = lambda_{i-1} d_{i-1}/l_{i-1} - lambda_i d_i/l_i.
+        // Far from the constraint set (a collapsed average) the full Newton step
+        // can overshoot: backtrack on the sum of squared residuals.
+        w.x0.assign(x.begin() + first, x.begin() + last + 1);
+        w.dx.resize(m + 1);
+        double merit0 = 0.0;
+        for (int e = 0; e < m; ++e)
+            if (invMass[first + e] + invMass[first + e + 1] > 0) merit0 += (w.rhs[e] / rest[first + e]) * (w.rhs[e] / rest[first + e]);
+        for (int e = 0; e <= m; ++e) {
+            const int i = first + e;
+            Vec3 g = Vec3::Zero();
+            if (invMass[i] > 0) {
+                if (e > 0) g += w.lambda[e - 1] * w.d[e - 1] / rest[i - 1];
+                if (e < m) g -= w.lambda[e] * w.d[e] / rest[i];
+            }
+            w.dx[e] = -invMass[i] * g;
+        }
+        double alpha = 1.0;
+        for (int tries = 0; tries < 12; ++tries, alpha *= 0.5) {
+            for (int e = 0; e <= m; ++e) x[first + e] = w.x0[e] + alpha * w.dx[e];
+            double merit = 0.0;
+            for (int e = 0; e < m; ++e) {
+                const int i = first + e;
+                if (invMass[i] + invMass[i + 1] <= 0) continue;
+                const double l = rest[i];
+                const double c = ((x[i + 1] - x[i]).squaredNorm() - l * l) / (2.0 * l * l);
+                merit += c * c;
+            }
+            if (merit < merit0) break;
+        }
+    }
+    return err;
+}
+
+}  // namespace
+
+double projectChainLengths(std::vector<Vec3>& x, const std::vector<double>& rest, const std::vector<double>& invMass,
+                           int first, int last, ChainProjectionWork& w, int maxIterations, double tolerance)
+{
+    double err = newton(x, rest, invMass, first, last, w, std::min(maxIterations, 8), tolerance);
+    if (err < tolerance) return err;
+    sweepRuns(x, rest, invMass, first, last);
+    return newton(x, rest, invMass, first, last, w, maxIterations, tolerance);
+}
+
+}  // namespace simcore::detail

@@ -1,0 +1,842 @@
+#include <simcore/suture/suture.h>
+
+#include <simcore/definition_error.h>
+#include <simcore/math/closest_points.h>
+
+#include "chain_projection.h"
+#include "spatial_hash.h"
+
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace simcore {
+
+namespace {
+
+Vec3 unitOr(const Vec3& v, const Vec3& fallback)
+{
+    const double n = v.norm();
+    return n > 1e-300 ? Vec3(v / n) : fallback;
+}
+
+struct Piece {
+    std::vector<Vec3> x, vel, xOld, fwd;
+    std::vector<double> rest, arc, baseInvMass, invMass;
+    std::vector<std::uint8_t> pinned;
+    bool needle = false;
+    int needleEdges = 0;
+    int nodeCount() const { return int(x.size()); }
+    double length() const { return arc.back(); }
+    int edgeAt(double s) const
+    {
+        const int m = int(rest.size());
+        const auto it = std::upper_bound(arc.begin(), arc.end(), s);
+        return std::clamp(int(it - arc.begin()) - 1, 0, m - 1);
+    }
+    double swageArc() const { return needle ? arc[needleEdges] : 0.0; }
+};
+
+// A stretch between two hard constraints: thread straight along the polyline of
+// the constraint points, every edge scaled by lambda.
+struct Stretch {
+    std::vector<int> ids;  // constraints in order of s, hard at both ends
+    double lambda = 1.0;
+    double tension = 0.0;  // uN
+};
+
+}  // namespace
+
+struct Suture::Impl {
+    SutureDef def;
+    std::vector<Piece> pieces;
+    std::vector<ConstraintState> cons;
+    std::vector<Vec3> needleLocal;  // template nodes tip..swage in the needle frame
+    std::vector<SurfaceRef> surfaces;
+    std::vector<CapsuleObstacle> capsules;
+    std::vector<PlaneObstacle> planes;
+    bool gravity = true;
+    bool selfContact = true;
+    double time = 0.0;
+    std::vector<SutureEvent> events;
+    std::vector<TissueForce> forces;
+    std::vector<std::vector<Stretch>> stretches;  // per piece, this step
+    detail::ChainProjectionWork work;
+    detail::SpatialHash edgeHash;
+    std::vector<detail::SpatialHash> triHash;
+    std::vector<std::array<std::int32_t, 2>> edgeIds;  // (piece, edge) of hashed edges
+    std::vector<std::uint8_t> nearPierce;              // scratch, per node of the piece in contact
+
+    // ---------------------------------------------------------------- geometry
+    Vec3 posed(const NeedlePose& p, int k) const { return p.position + p.orientation * needleLocal[k]; }
+
+    Vec3 pointAt(const Piece& pc, double s) const
+    {
+        const int e = pc.edgeAt(s);
+        const double f = std::clamp((s - pc.arc[e]) / pc.rest[e], 0.0, 1.0);
+        return pc.x[e] + f * (pc.x[e + 1] - pc.x[e]);
+    }
+
+    void rebuildArc(Piece& pc)
+    {
+        pc.arc.resize(pc.x.size());
+        pc.arc[0] = 0.0;
+        for (std::size_t i = 0; i < pc.rest.size(); ++i) pc.arc[i + 1] = pc.arc[i] + pc.rest[i];
+    }
+
+    // The needle stays rigid: its nodes are refitted about the swage (pinned
+    // Kabsch), so the swage and the thread behind it keep their place.
+    void rigidifyNeedle(Piece& pc)
+    {
+        if (!pc.needle) return;
+        const int sw = pc.needleEdges;
+        Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+        for (int k = 0; k < sw; ++k) h += (needleLocal[k] - needleLocal[sw]) * (pc.x[k] - pc.x[sw]).transpose();
+        Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+        Eigen::Matrix3d v = svd.matrixV();
+        const Eigen::Matrix3d u = svd.matrixU();
+        if ((v * u.transpose()).determinant() < 0) v.col(2) *= -1.0;
+        const Eigen::Matrix3d r = v * u.transpose();
+        for (int k = 0; k < sw; ++k) pc.x[k] = pc.x[sw] + r * (needleLocal[k] - needleLocal[sw]);
+    }
+
+    bool needleHeld(int piece) const
+    {
+        for (const auto& c : cons)
+            if (c.active && c.onNeedle && c.piece == piece) return true;
+        return false;
+    }
+
+    // A soft constraint still on the needle of a held needle only records where
+    // the rigid needle crosses it; it steers nothing.
+    bool passive(const ConstraintState& c) const
+    {
+        const Piece& pc = pieces[c.piece];
+        return c.kind != ConstraintKind::Hard && pc.needle && c.s < pc.swageArc();
+    }
+
+    // ---------------------------------------------------------------- step parts
+    void updateTargets()
+    {
+        for (auto& c : cons) {
+            if (!c.active) continue;
+            c.tensionBefore_uN = c.tensionAfter_uN = 0.0;
+            c.force_uN.setZero();
+            if (c.kind == ConstraintKind::Pierce) {
+                const auto& ref = surfaces.at(c.anchor.surface);
+                const auto& p = *ref.positions;
+                c.point = c.anchor.barycentric[0] * p[c.anchor.nodes[0]] + c.anchor.barycentric[1] * p[c.anchor.nodes[1]]
+                          + c.anchor.barycentric[2] * p[c.anchor.nodes[2]];
+            } else if (c.onNeedle) {
+                c.s = pieces[c.piece].swageArc();
+                c.point = posed(c.needlePose, pieces[c.piece].needleEdges);
+            }
+        }
+    }
+
+    void slideOut(int id)
+    {
+        auto& c = cons[id];
+        c.active = false;
+        SutureEvent ev;
+        ev.kind = SutureEvent::Kind::SlidOut;
+        ev.time_s = time;
+        ev.position = c.point;
+        ev.piece = c.piece;
+        ev.constraint = id;
+        events.push_back(ev);
+    }
+
+    // Along the thread (1D): slide soft constraints, find stretches, break.
+    // Returns false when the piece broke (the caller resolves it again).
+    bool resolve(int p)
+    {
+        Piece& pc = pieces[p];
+        std::vector<int> list;
+        for (int id = 0; id < int(cons.size()); ++id) {
+            auto& c = cons[id];
+            if (!c.active || c.piece != p) continue;
+            if (passive(c)) {
+                // Where the held needle crosses the hole: closest point of the needle polygon.
+                double best = 1e300, sBest = 0.0;
+                for (int e = 0; e < pc.needleEdges; ++e) {
+                    const double t = closestOnSegment(c.point, pc.x[e], pc.x[e + 1]);
+                    const double dd = (pc.x[e] + t * (pc.x[e + 1] - pc.x[e]) - c.point).squaredNorm();
+                    if (dd < best) best = dd, sBest = pc.arc[e] + t * pc.rest[e];
+                }
+                c.s = sBest >= pc.swageArc() - 1e-9 ? pc.swageArc() + 1e-9 : sBest;
+                if (!passive(c)) list.push_back(id);
+                continue;
+            }
+            list.push_back(id);
+        }
+        std::sort(list.begin(), list.end(), [&](int a, int b) { return cons[a].s < cons[b].s; });
+        const int n = int(list.size());
+        auto S = [&](int k) -> double& { return cons[list[k]].s; };
+        auto D = [&](int k) { return (cons[list[k + 1]].point - cons[list[k]].point).norm(); };
+        auto hard = [&](int k) { return cons[list[k]].kind == ConstraintKind::Hard; };
+        std::vector<int> hards;
+        for (int k = 0; k < n; ++k)
+            if (hard(k)) hards.push_back(k);
+        const double len = pc.length();
+
+        auto backward = [&](int from, int to) {  // softs from..to-1 bounded above by list[to]
+            for (int k = to - 1; k >= from; --k) S(k) = std::min(S(k), S(k + 1) - D(k));
+        };
+        auto forward = [&](int from, int to) {  // softs from+1..to bounded below by list[from]
+            for (int k = from + 1; k <= to; ++k) S(k) = std::max(S(k), S(k - 1) + D(k - 1));
+        };
+
+        if (hards.empty()) {
+            // Free at both ends: a taut span pulls thread in from both sides equally.
+            for (int sweep = 0; sweep < 2 * n; ++sweep)
+                for (int k = 0; k + 1 < n; ++k) {
+                    const double deficit = D(k) - (S(k + 1) - S(k));
+                    if (deficit > 0) S(k) -= 0.5 * deficit, S(k + 1) += 0.5 * deficit;
+                }
+        } else {
+            if (hards.front() > 0) backward(0, hards.front());
+            if (hards.back() < n - 1) forward(hards.back(), n - 1);
+            for (std::size_t h = 0; h + 1 < hards.size(); ++h) {
+                const int a = hards[h], b = hards[h + 1];
+                double demanded = 0.0;
+                for (int k = a; k < b; ++k) demanded += D(k);
+                const double available = S(b) - S(a);
+                if (demanded > available * (1.0 + 1e-12)) {
+                    Stretch st;
+                    st.lambda = demanded / available;
+                    st.tension = def.axialStiffness_uN * (st.lambda - 1.0);
+                    double acc = 0.0;
+                    for (int k = a; k <= b; ++k) {
+                        st.ids.push_back(list[k]);
+                        if (k > a && k < b) S(k) = S(a) + acc / st.lambda;
+                        if (k < b) acc += D(k);
+                    }
+                    if (st.tension > def.breakingTension_uN) {
+                        breakPiece(p, st);
+                        return false;
+                    }
+                    for (int k = a; k <= b; ++k) {
+                        if (k > a) cons[list[k]].tensionBefore_uN = st.tension;
+                        if (k < b) cons[list[k]].tensionAfter_uN = st.tension;
+                    }
+                    stretches[p].push_back(std::move(st));
+                } else if (b > a + 1) {
+                    forward(a, b - 1);
+                    backward(a + 1, b);
+                }
+            }
+        }
+        // Spans pulled exactly straight (the slid ones) are laid straight: the
+        // length projection has no interior solution there.
+        for (int k = 0; k + 1 < n; ++k) {
+            const double avail = S(k + 1) - S(k);
+            if (avail <= 0 || D(k) < avail * (1.0 - 1e-7)) continue;
+            bool inStretch = false;
+            for (const auto& st : stretches[p])
+                for (std::size_t j = 0; j + 1 < st.ids.size(); ++j) inStretch |= st.ids[j] == list[k] && st.ids[j + 1] == list[k + 1];
+            if (inStretch) continue;
+            Stretch st;
+            st.ids = {list[k], list[k + 1]};
+            st.lambda = D(k) / avail;
+            st.tension = 0.0;
+            stretches[p].push_back(std::move(st));
+        }
+        for (int k = 0; k < n; ++k)
+            if (S(k) < 0.0 || S(k) > len) slideOut(list[k]);
+        return true;
+    }
+
+    // Breaks at the weakest point of the stretch: the sharpest bend (stress
+    // concentration), the first such node from the lower-s jaw on ties.
+    void breakPiece(int p, const Stretch& st)
+    {
+        Piece& pc = pieces[p];
+        const double sa = cons[st.ids.front()].s, sb = cons[st.ids.back()].s;
+        const int ea = pc.edgeAt(sa), eb = pc.edgeAt(sb);
+        int k = std::clamp((ea + eb + 1) / 2, 1, pc.nodeCount() - 2);
+        double worst = -1.0;
+        for (int i = std::max(ea + 1, 1); i <= std::min(eb, pc.nodeCount() - 2); ++i) {
+            const Vec3 u = unitOr(pc.x[i] - pc.x[i - 1], Vec3::UnitX()), v = unitOr(pc.x[i + 1] - pc.x[i], Vec3::UnitX());
+            const double bend = 1.0 - u.dot(v);
+            if (bend > worst + 1e-9) worst = bend, k = i;
+        }
+        if (pc.needle && k <= pc.needleEdges) k = pc.needleEdges + 1;  // the steel needle does not break
+        SutureEvent ev;
+        ev.kind = SutureEvent::Kind::Break;
+        ev.time_s = time;
+        ev.tension_uN = st.tension;
+        ev.position = pc.x[k];
+        ev.piece = p;
+        ev.newPiece = int(pieces.size());
+        events.push_back(ev);
+
+        Piece nb;
+        const double sk = pc.arc[k];
+        nb.x.assign(pc.x.begin() + k, pc.x.end());
+        nb.vel.assign(nb.x.size(), Vec3::Zero());
+        nb.rest.assign(pc.rest.begin() + k, pc.rest.end());
+        nb.baseInvMass.assign(pc.baseInvMass.begin() + k, pc.baseInvMass.end());
+        pc.x.resize(k + 1);
+        pc.vel.resize(k + 1);
+        pc.rest.resize(k);
+        pc.baseInvMass.resize(k + 1);
+        rebuildArc(pc);
+        rebuildArc(nb);
+        for (auto& c : cons)
+            if (c.active && c.piece == p && c.s > sk) c.piece = ev.newPiece, c.s -= sk;
+        pieces.push_back(std::move(nb));
+        stretches.emplace_back();
+        stretches[p].clear();
+    }
+
+    void placeStretch(Piece& pc, const Stretch& st)
+    {
+        std::vector<Vec3> pts;
+        std::vector<double> cum{0.0};
+        for (int id : st.ids) pts.push_back(cons[id].point);
+        for (std::size_t k = 1; k < pts.size(); ++k) cum.push_back(cum.back() + (pts[k] - pts[k - 1]).norm());
+        const double s0 = cons[st.ids.front()].s, s1 = cons[st.ids.back()].s;
+        const int ea = pc.edgeAt(s0), eb = pc.edgeAt(s1);
+        const Vec3 dirFirst = unitOr(pts[1] - pts[0], Vec3::UnitX());
+        const Vec3 dirLast = unitOr(pts.back() - pts[pts.size() - 2], dirFirst);
+        for (int i = ea; i <= eb + 1; ++i) {
+            const double a = (pc.arc[i] - s0) * st.lambda;
+            Vec3 q;
+            if (a <= 0) {
+                q = pts[0] + a * dirFirst;
+            } else if (a >= cum.back()) {
+                q = pts.back() + (a - cum.back()) * dirLast;
+            } else {
+                std::size_t k = std::upper_bound(cum.begin(), cum.end(), a) - cum.begin() - 1;
+                k = std::min(k, pts.size() - 2);
+                const double seg = cum[k + 1] - cum[k];
+                q = seg > 0 ? Vec3(pts[k] + (a - cum[k]) / seg * (pts[k + 1] - pts[k])) : pts[k];
+            }
+            pc.x[i] = q;
+            pc.pinned[i] = 1;
+        }
+    }
+
+    // Follow-the-leader (paper): every constrained edge is placed through its
+    // constraint point; from each, followers move to edge length along the line
+    // to their old position, up and down to the next constraint or an end;
+    // between two constraints both propagations are averaged and the exact
+    // length projection restores every edge.
+    void kinematic(int p)
+    {
+        Piece& pc = pieces[p];
+        const int n = pc.nodeCount();
+        pc.xOld = pc.x;
+        pc.pinned.assign(n, 0);
+        for (const auto& c : cons)
+            if (c.active && c.onNeedle && c.piece == p)
+                for (int k = 0; k <= pc.needleEdges; ++k) pc.x[k] = posed(c.needlePose, k), pc.pinned[k] = 1;
+        for (const auto& st : stretches[p]) placeStretch(pc, st);
+        std::vector<std::uint8_t> inStretch(cons.size(), 0);
+        for (const auto& st : stretches[p])
+            for (int id : st.ids) inStretch[id] = 1;
+        for (int id = 0; id < int(cons.size()); ++id) {
+            const auto& c = cons[id];
+            if (!c.active || c.piece != p || c.onNeedle || inStretch[id] || passive(c)) continue;
+            const int e = pc.edgeAt(c.s);
+            const double l = pc.rest[e];
+            const double f = std::clamp((c.s - pc.arc[e]) / l, 0.0, 1.0);
+            if (pc.pinned[e] && pc.pinned[e + 1]) continue;
+            if (pc.pinned[e]) {
+                pc.x[e + 1] = pc.x[e] + l * unitOr(c.point - pc.x[e], pc.x[e + 1] - pc.x[e]);
+            } else if (pc.pinned[e + 1]) {
+                pc.x[e] = pc.x[e + 1] + l * unitOr(c.point - pc.x[e + 1], pc.x[e] - pc.x[e + 1]);
+            } else {
+                Vec3 u;
+                if (c.kind == ConstraintKind::Hard && c.direction.squaredNorm() > 0) {
+                    u = c.direction.normalized();
+                    if (u.dot(pc.x[e + 1] - pc.x[e]) < 0) u = -u;
+                } else {
+                    // The joint is spherical: the edge turns with the chord of its neighbours.
+                    const Vec3 chord = pc.xOld[std::min(e + 2, n - 1)] - pc.xOld[std::max(e - 1, 0)];
+                    u = unitOr(chord, unitOr(pc.xOld[e + 1] - pc.xOld[e], Vec3::UnitX()));
+                }
+                pc.x[e] = c.point - f * l * u;
+                pc.x[e + 1] = c.point + (1.0 - f) * l * u;
+            }
+            pc.pinned[e] = pc.pinned[e + 1] = 1;
+        }
+        bool any = false;
+        for (int i = 0; i < n; ++i) any |= pc.pinned[i] != 0;
+        if (!any) return;
+
+        pc.fwd.resize(n);
+        bool twoSided = false;
+        for (int a = 0; a < n;) {
+            if (pc.pinned[a]) {
+                ++a;
+                continue;
+            }
+            int b = a;
+            while (b + 1 < n && !pc.pinned[b + 1]) ++b;
+            const bool left = a > 0, right = b < n - 1;
+            if (left)
+                for (int i = a; i <= b; ++i)
+                    pc.fwd[i] = (left && i == a ? pc.x[a - 1] : pc.fwd[i - 1])
+                                + pc.rest[i - 1] * unitOr(pc.xOld[i] - (i == a ? pc.x[a - 1] : pc.fwd[i - 1]),
+                                                          pc.xOld[i] - pc.xOld[i - 1]);
+            if (right) {
+                Vec3 lead = pc.x[b + 1];
+                for (int i = b; i >= a; --i) {
+                    const Vec3 q = lead + pc.rest[i] * unitOr(pc.xOld[i] - lead, pc.xOld[i] - pc.xOld[i + 1]);
+                    pc.x[i] = left ? Vec3(0.5 * (pc.fwd[i] + q)) : q;
+                    lead = q;
+                }
+                twoSided |= left;
+            } else {
+                for (int i = a; i <= b; ++i) pc.x[i] = pc.fwd[i];
+            }
+            a = b + 1;
+        }
+        if (twoSided) {
+            setInvMass(pc);
+            detail::projectChainLengths(pc.x, pc.rest, pc.invMass, 0, n - 1, work);
+        }
+        if (!needleHeld(p)) rigidifyNeedle(pc);
+    }
+
+    void setInvMass(Piece& pc)
+    {
+        pc.invMass.resize(pc.x.size());
+        for (std::size_t i = 0; i < pc.x.size(); ++i) pc.invMass[i] = pc.pinned[i] ? 0.0 : pc.baseInvMass[i];
+    }
+
+    void markNearPierce(int p, int surface)
+    {
+        const Piece& pc = pieces[p];
+        nearPierce.assign(pc.x.size(), 0);
+        for (const auto& c : cons) {
+            if (!c.active || c.piece != p || c.kind != ConstraintKind::Pierce || c.anchor.surface != surface) continue;
+            const int e = pc.edgeAt(c.s);
+            const int reach = 2 + int(std::ceil(3.0 * def.diameter_mm / pc.rest[e]));
+            for (int i = std::max(0, e - reach); i <= std::min(pc.nodeCount() - 1, e + 1 + reach); ++i) nearPierce[i] = 1;
+        }
+        if (pc.needle)  // the needle's own passage through tissue is the tools' business
+            for (int i = 0; i <= pc.needleEdges; ++i) nearPierce[i] = 1;
+    }
+
+    void contacts()
+    {
+        const double r = 0.5 * def.diameter_mm;
+        for (auto& pc : pieces)
+            for (int i = 0; i < pc.nodeCount(); ++i) {
+                if (pc.pinned[i]) continue;
+                Vec3& x = pc.x[i];
+                for (const auto& pl : planes) {
+                    const double dist = (x - pl.point).dot(pl.normal);
+                    if (dist < r) x += (r - dist) * pl.normal;
+                }
+                for (const auto& cp : capsules) {
+                    const Vec3 q = cp.a + closestOnSegment(x, cp.a, cp.b) * (cp.b - cp.a);
+                    const double dist = (x - q).norm();
+                    if (dist < cp.radius + r) x = q + (cp.radius + r) * unitOr(x - q, Vec3::UnitZ());
+                }
+            }
+        for (int sidx = 0; sidx < int(surfaces.size()); ++sidx) {
+            const auto& ref = surfaces[sidx];
+            if (!ref.collide || !ref.positions || !ref.triangles) continue;
+            const auto& P = *ref.positions;
+            const auto& T = *ref.triangles;
+            const auto& hash = triHash[sidx];
+            for (int p = 0; p < int(pieces.size()); ++p) {
+                auto& pc = pieces[p];
+                markNearPierce(p, sidx);
+                for (int i = 0; i < pc.nodeCount(); ++i) {
+                    if (pc.pinned[i] || nearPierce[i]) continue;
+                    Vec3& x = pc.x[i];
+                    const Vec3 ext = Vec3::Constant(r);
+                    hash.query(x - ext, x + ext, [&](std::int32_t t) {
+                        const Vec3& a = P[T[t][0]];
+                        const Vec3& b = P[T[t][1]];
+                        const Vec3& c = P[T[t][2]];
+                        const auto h = closestPointTriangle(x, a, b, c);
+                        if (h.distance >= r) return;
+                        const Vec3 nt = unitOr((b - a).cross(c - a), Vec3::UnitZ());
+                        const double side = (x - h.point).dot(nt);
+                        if (side >= 0)
+                            x = h.point + r * unitOr(x - h.point, nt);
+                        else
+                            x = h.point + r * nt;  // slightly inside the wall: back out through its face
+                    });
+                }
+            }
+        }
+        if (selfContact) selfContacts();
+    }
+
+    void buildTriangleHashes()
+    {
+        triHash.resize(surfaces.size());
+        for (int sidx = 0; sidx < int(surfaces.size()); ++sidx) {
+            const auto& ref = surfaces[sidx];
+            if (!ref.collide || !ref.positions || !ref.triangles) continue;
+            const auto& P = *ref.positions;
+            const auto& T = *ref.triangles;
+            double mean = 0.0;
+            for (const auto& t : T) mean += (P[t[1]] - P[t[0]]).norm();
+            mean = T.empty() ? 1.0 : mean / double(T.size());
+            triHash[sidx].reset(std::max(mean, 4.0 * def.diameter_mm), 2 * T.size());
+            for (int t = 0; t < int(T.size()); ++t) {
+                const Vec3 lo = P[T[t][0]].cwiseMin(P[T[t][1]]).cwiseMin(P[T[t][2]]);
+                const Vec3 hi = P[T[t][0]].cwiseMax(P[T[t][1]]).cwiseMax(P[T[t][2]]);
+                triHash[sidx].insert(t, lo, hi);
+            }
+        }
+    }
+
+    // Edge-edge at the thread diameter, position-based (mass-weighted by the
+    // closest points' barycentric weights), so that loops and knots hold.
+    void selfContacts()
+    {
+        const double dia = def.diameter_mm;
+        double maxEdge = 0.0;
+        std::size_t total = 0;
+        for (const auto& pc : pieces) {
+            total += pc.rest.size();
+            for (double l : pc.rest) maxEdge = std::max(maxEdge, l);
+        }
+        edgeHash.reset(maxEdge + dia, 2 * total);
+        edgeIds.clear();
+        for (int p = 0; p < int(pieces.size()); ++p) {
+            const auto& pc = pieces[p];
+            for (int e = 0; e < int(pc.rest.size()); ++e) {
+                const Vec3 m = 0.5 * (pc.x[e] + pc.x[e + 1]);
+                edgeHash.insert(std::int32_t(edgeIds.size()), m, m);
+                edgeIds.push_back({p, e});
+            }
+        }
+        const double reach = 0.5 * maxEdge + dia;
+        for (int id = 0; id < int(edgeIds.size()); ++id) {
+            const auto [p, e] = edgeIds[id];
+            Piece& pa = pieces[p];
+            const Vec3 m = 0.5 * (pa.x[e] + pa.x[e + 1]);
+            const Vec3 ext = Vec3::Constant(reach + 0.5 * maxEdge);
+            edgeHash.query(m - ext, m + ext, [&](std::int32_t other) {
+                if (other <= id) return;
+                const auto [q, f] = edgeIds[other];
+                if (q == p && std::abs(f - e) < 2) return;
+                if (q == p && pa.needle && e < pa.needleEdges && f < pa.needleEdges) return;
+                Piece& pb = pieces[q];
+                const auto r = closestSegmentSegment(pa.x[e], pa.x[e + 1], pb.x[f], pb.x[f + 1]);
+                if (r.distance >= dia) return;
+                const Vec3 nrm = r.distance > 1e-12
+                                     ? Vec3((r.onP - r.onQ) / r.distance)
+                                     : unitOr((pa.x[e + 1] - pa.x[e]).cross(pb.x[f + 1] - pb.x[f]), Vec3::UnitZ());
+                const double wa0 = pa.pinned[e] ? 0 : pa.baseInvMass[e], wa1 = pa.pinned[e + 1] ? 0 : pa.baseInvMass[e + 1];
+                const double wb0 = pb.pinned[f] ? 0 : pb.baseInvMass[f], wb1 = pb.pinned[f + 1] ? 0 : pb.baseInvMass[f + 1];
+                const double a0 = 1 - r.s, a1 = r.s, b0 = 1 - r.t, b1 = r.t;
+                const double den = wa0 * a0 * a0 + wa1 * a1 * a1 + wb0 * b0 * b0 + wb1 * b1 * b1;
+                if (den <= 0) return;
+                const double lam = (dia - r.distance) / den;
+                pa.x[e] += wa0 * a0 * lam * nrm;
+                pa.x[e + 1] += wa1 * a1 * lam * nrm;
+                pb.x[f] -= wb0 * b0 * lam * nrm;
+                pb.x[f + 1] -= wb1 * b1 * lam * nrm;
+            });
+        }
+    }
+
+    bool anyContact() const { return selfContact || !capsules.empty() || !planes.empty() || !surfaces.empty(); }
+
+    void projectAll()
+    {
+        for (int p = 0; p < int(pieces.size()); ++p) {
+            auto& pc = pieces[p];
+            setInvMass(pc);
+            detail::projectChainLengths(pc.x, pc.rest, pc.invMass, 0, pc.nodeCount() - 1, work);
+            if (!needleHeld(p)) rigidifyNeedle(pc);
+        }
+    }
+
+    // Free stretches: position-based dynamics with the exact chain projection;
+    // velocity is only what this stage adds (the kinematic leader motion carries
+    // no momentum: the paper's thread is quasi-static).
+    void dynamics(double dt)
+    {
+        if (!gravity && !anyContact()) {
+            for (auto& pc : pieces) pc.vel.assign(pc.x.size(), Vec3::Zero());
+            return;
+        }
+        const Vec3 g = gravity ? Vec3(def.gravity_mm_per_s2 * dt * dt) : Vec3::Zero();
+        const double keep = 1.0 - def.velocityDamping;
+        std::vector<std::vector<Vec3>> start(pieces.size());
+        for (int p = 0; p < int(pieces.size()); ++p) {
+            auto& pc = pieces[p];
+            start[p] = pc.x;
+            for (int i = 0; i < pc.nodeCount(); ++i)
+                if (!pc.pinned[i]) pc.x[i] += keep * pc.vel[i] + g;
+        }
+        if (!surfaces.empty()) buildTriangleHashes();
+        for (int it = 0; it < def.contactIterations; ++it) {
+            projectAll();
+            if (anyContact()) contacts();
+        }
+        projectAll();
+        for (int p = 0; p < int(pieces.size()); ++p) {
+            auto& pc = pieces[p];
+            for (int i = 0; i < pc.nodeCount(); ++i) pc.vel[i] = pc.pinned[i] ? Vec3::Zero() : Vec3(pc.x[i] - start[p][i]);
+        }
+    }
+
+    void drapeRelease()
+    {
+        for (int id = 0; id < int(cons.size()); ++id) {
+            auto& c = cons[id];
+            if (!c.active || c.kind != ConstraintKind::Drape) continue;
+            const Piece& pc = pieces[c.piece];
+            const int e = pc.edgeAt(c.s);
+            const int n = pc.nodeCount();
+            const Vec3 before = pc.x[std::max(e - 2, 0)], after = pc.x[std::min(e + 3, n - 1)];
+            const Vec3 pull = unitOr(before - c.point, Vec3::Zero()) + unitOr(after - c.point, Vec3::Zero());
+            if (pull.dot(c.normal) > def.drapeReleaseCosine) {
+                c.active = false;
+                SutureEvent ev;
+                ev.kind = SutureEvent::Kind::DrapeReleased;
+                ev.time_s = time;
+                ev.position = c.point;
+                ev.piece = c.piece;
+                ev.constraint = id;
+                events.push_back(ev);
+            }
+        }
+    }
+
+    // The thread pulls each constraint toward its neighbours along the stretch.
+    void computeForces()
+    {
+        for (int p = 0; p < int(pieces.size()); ++p)
+            for (const auto& st : stretches[p])
+                if (st.tension > 0)
+                for (std::size_t k = 0; k < st.ids.size(); ++k) {
+                    auto& c = cons[st.ids[k]];
+                    Vec3 f = Vec3::Zero();
+                    if (k > 0) f += st.tension * unitOr(cons[st.ids[k - 1]].point - c.point, Vec3::Zero());
+                    if (k + 1 < st.ids.size()) f += st.tension * unitOr(cons[st.ids[k + 1]].point - c.point, Vec3::Zero());
+                    c.force_uN = f;
+                    if (c.kind == ConstraintKind::Pierce)
+                        for (int j = 0; j < 3; ++j)
+                            forces.push_back({c.anchor.surface, c.anchor.nodes[j], c.anchor.barycentric[j] * f});
+                }
+    }
+};
+
+// -------------------------------------------------------------------- public
+
+Suture::Suture(const SutureDef& def, const Vec3& swage, const Vec3& direction, const Vec3& needleSide)
+    : d(std::make_unique<Impl>())
+{
+    validate(def);
+    d->def = def;
+    const double R = needleRadius(def);
+    const double theta = 2.0 * std::numbers::pi * def.needleArcFraction;
+    const int nn = def.needleEdges;
+    for (int k = 0; k <= nn; ++k) {
+        const double phi = theta * k / nn;
+        d->needleLocal.emplace_back(R * std::cos(phi), R * std::sin(phi), 0.0);
+    }
+    // Frame: the thread leaves the swage along the arc's tangent; the arc's
+    // centre lies toward needleSide.
+    const Vec3 tLocal(-std::sin(theta), std::cos(theta), 0.0);
+    const Vec3 inLocal(-std::cos(theta), -std::sin(theta), 0.0);
+    const Vec3 A = unitOr(direction, Vec3::UnitX());
+    Vec3 B = needleSide - A * A.dot(needleSide);
+    B = unitOr(B, unitOr(A.unitOrthogonal(), Vec3::UnitY()));
+    Eigen::Matrix3d world, local;
+    world << A, B, A.cross(B);
+    local << tLocal, inLocal, tLocal.cross(inLocal);
+    const Quat q(Eigen::Matrix3d(world * local.transpose()));
+    NeedlePose pose{swage + R * B, q};
+
+    Piece pc;
+    pc.needle = true;
+    pc.needleEdges = nn;
+    for (int k = 0; k <= nn; ++k) pc.x.push_back(d->posed(pose, k));
+    const int nt = std::max(1, int(std::lround(def.length_mm / def.segmentLength_mm)));
+    const double seg = def.length_mm / nt;
+    for (int k = 1; k <= nt; ++k) pc.x.push_back(swage + A * (seg * k));
+    for (int k = 0; k + 1 < int(pc.x.size()); ++k) pc.rest.push_back((pc.x[k + 1] - pc.x[k]).norm());
+    const double area = std::numbers::pi * 0.25 * def.diameter_mm * def.diameter_mm;
+    const double threadNode = def.density_g_per_mm3 * area * seg;
+    const double needleNode = def.needleMass_g / (nn + 1);
+    for (int k = 0; k < int(pc.x.size()); ++k) pc.baseInvMass.push_back(1.0 / (k <= nn ? needleNode : threadNode));
+    pc.vel.assign(pc.x.size(), Vec3::Zero());
+    pc.pinned.assign(pc.x.size(), 0);
+    d->rebuildArc(pc);
+    d->pieces.push_back(std::move(pc));
+    d->stretches.resize(1);
+}
+
+Suture::~Suture() = default;
+Suture::Suture(Suture&&) noexcept = default;
+Suture& Suture::operator=(Suture&&) noexcept = default;
+
+const SutureDef& Suture::def() const { return d->def; }
+int Suture::pieceCount() const { return int(d->pieces.size()); }
+const std::vector<Vec3>& Suture::positions(int piece) const { return d->pieces.at(piece).x; }
+const std::vector<double>& Suture::restLengths(int piece) const { return d->pieces.at(piece).rest; }
+double Suture::pieceLength(int piece) const { return d->pieces.at(piece).length(); }
+bool Suture::hasNeedle(int piece) const { return d->pieces.at(piece).needle; }
+int Suture::needleEdgeCount(int piece) const { return d->pieces.at(piece).needle ? d->pieces.at(piece).needleEdges : 0; }
+double Suture::swageArc(int piece) const { return d->pieces.at(piece).swageArc(); }
+Vec3 Suture::pointAt(int piece, double s) const { return d->pointAt(d->pieces.at(piece), s); }
+
+void Suture::setPositions(int piece, const std::vector<Vec3>& x)
+{
+    auto& pc = d->pieces.at(piece);
+    if (x.size() != pc.x.size())
+        throw DefinitionError("Suture.setPositions", "needs " + std::to_string(pc.x.size()) + " nodes, got " + std::to_string(x.size()));
+    for (std::size_t i = 0; i + 1 < x.size(); ++i) {
+        const double l = (x[i + 1] - x[i]).norm();
+        if (std::abs(l / pc.rest[i] - 1.0) > 1e-9)
+            throw DefinitionError("Suture.setPositions", "edge " + std::to_string(i) + " has length " + std::to_string(l)
+                                                             + ", rest " + std::to_string(pc.rest[i]));
+    }
+    pc.x = x;
+    pc.vel.assign(x.size(), Vec3::Zero());
+}
+
+namespace {
+void checkArc(const Piece& pc, double s)
+{
+    if (!(s >= 0.0 && s <= pc.length()))
+        throw DefinitionError("Suture constraint s", "must be in [0, " + std::to_string(pc.length()) + "], got " + std::to_string(s));
+}
+}  // namespace
+
+int Suture::grasp(int piece, double s, const Vec3& point, const Vec3& jawAxis)
+{
+    checkArc(d->pieces.at(piece), s);
+    ConstraintState c;
+    c.kind = ConstraintKind::Hard;
+    c.active = true;
+    c.piece = piece;
+    c.s = s;
+    c.point = point;
+    c.direction = jawAxis;
+    d->cons.push_back(c);
+    return int(d->cons.size()) - 1;
+}
+
+int Suture::graspNeedle(const NeedlePose& pose)
+{
+    ConstraintState c;
+    c.kind = ConstraintKind::Hard;
+    c.active = true;
+    c.onNeedle = true;
+    c.piece = 0;
+    for (int p = 0; p < pieceCount(); ++p)
+        if (d->pieces[p].needle) c.piece = p;
+    c.needlePose = pose;
+    c.s = d->pieces[c.piece].swageArc();
+    c.point = d->posed(pose, d->pieces[c.piece].needleEdges);
+    d->cons.push_back(c);
+    return int(d->cons.size()) - 1;
+}
+
+int Suture::pierce(int piece, double s, const SurfaceAnchor& anchor)
+{
+    checkArc(d->pieces.at(piece), s);
+    if (anchor.surface < 0 || anchor.surface >= int(d->surfaces.size()) || !d->surfaces[anchor.surface].positions)
+        throw DefinitionError("SurfaceAnchor.surface", "no surface " + std::to_string(anchor.surface) + " was set");
+    ConstraintState c;
+    c.kind = ConstraintKind::Pierce;
+    c.active = true;
+    c.piece = piece;
+    c.s = s;
+    c.anchor = anchor;
+    const auto& p = *d->surfaces[anchor.surface].positions;
+    c.point = anchor.barycentric[0] * p.at(anchor.nodes[0]) + anchor.barycentric[1] * p.at(anchor.nodes[1])
+              + anchor.barycentric[2] * p.at(anchor.nodes[2]);
+    d->cons.push_back(c);
+    return int(d->cons.size()) - 1;
+}
+
+int Suture::drape(int piece, double s, const Vec3& point, const Vec3& outwardNormal)
+{
+    checkArc(d->pieces.at(piece), s);
+    ConstraintState c;
+    c.kind = ConstraintKind::Drape;
+    c.active = true;
+    c.piece = piece;
+    c.s = s;
+    c.point = point;
+    c.normal = unitOr(outwardNormal, Vec3::UnitZ());
+    d->cons.push_back(c);
+    return int(d->cons.size()) - 1;
+}
+
+void Suture::moveHard(int id, const Vec3& point, const Vec3& jawAxis)
+{
+    auto& c = d->cons.at(id);
+    c.point = point;
+    c.direction = jawAxis;
+}
+void Suture::moveNeedle(int id, const NeedlePose& pose) { d->cons.at(id).needlePose = pose; }
+void Suture::moveDrape(int id, const Vec3& point, const Vec3& outwardNormal)
+{
+    auto& c = d->cons.at(id);
+    c.point = point;
+    c.normal = unitOr(outwardNormal, Vec3::UnitZ());
+}
+void Suture::release(int id) { d->cons.at(id).active = false; }
+const ConstraintState& Suture::constraint(int id) const { return d->cons.at(id); }
+int Suture::constraintCount() const { return int(d->cons.size()); }
+
+void Suture::setSurface(int surface, const SurfaceRef& ref)
+{
+    if (surface < 0) throw DefinitionError("Suture.setSurface", "surface index must be >= 0");
+    if (int(d->surfaces.size()) <= surface) d->surfaces.resize(surface + 1);
+    d->surfaces[surface] = ref;
+}
+void Suture::addCapsule(const CapsuleObstacle& c) { d->capsules.push_back(c); }
+void Suture::addPlane(const PlaneObstacle& p)
+{
+    PlaneObstacle q = p;
+    q.normal = unitOr(p.normal, Vec3::UnitZ());
+    d->planes.push_back(q);
+}
+void Suture::clearObstacles()
+{
+    d->capsules.clear();
+    d->planes.clear();
+}
+void Suture::setGravityEnabled(bool on) { d->gravity = on; }
+void Suture::setSelfContactEnabled(bool on) { d->selfContact = on; }
+
+void Suture::step(double dt)
+{
+    d->events.clear();
+    d->forces.clear();
+    d->time += dt;
+    d->updateTargets();
+    for (auto& s : d->stretches) s.clear();
+    for (int p = 0; p < int(d->pieces.size()); ++p)
+        while (!d->resolve(p)) {}
+    for (int p = 0; p < int(d->pieces.size()); ++p) d->kinematic(p);
+    d->dynamics(dt);
+    d->drapeRelease();
+    d->computeForces();
+}
+
+double Suture::time() const { return d->time; }
+const std::vector<SutureEvent>& Suture::events() const { return d->events; }
+const std::vector<TissueForce>& Suture::tissueForces() const { return d->forces; }
+
+double Suture::maxEdgeStrain() const
+{
+    double m = 0.0;
+    for (const auto& pc : d->pieces)
+        for (std::size_t i = 0; i < pc.rest.size(); ++i) m = std::max(m, std::abs((pc.x[i + 1] - pc.x[i]).norm() / pc.rest[i] - 1.0));
+    return m;
+}
+
+}  // namespace simcore

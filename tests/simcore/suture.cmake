@@ -1,0 +1,3 @@
+# simcore/suture tests
+microsim_add_test(tst_suture_chain SOURCES tst_suture_chain.cpp LIBS simcore LABEL simcore)
+microsim_add_test(tst_suture_constraints SOURCES tst_suture_constraints.cpp LIBS simcore LABEL simcore)

@@ -1,0 +1,163 @@
+// The articulated chain: definition defaults and checks, needle geometry,
+// follow-the-leader and inextensibility under arbitrary constraint motion.
+#include <simcore/definition_error.h>
+#include <simcore/suture/suture.h>
+
+#include <QtTest>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+using namespace simcore;
+
+class TstSutureChain : public QObject {
+    Q_OBJECT
+private slots:
+    void definitionDefaults();
+    void definitionRejects();
+    void needleIsThreeEighthsCircle();
+    void freeEndFollowsTheLeader();
+    void inextensibleUnderRandomMotion();
+};
+
+namespace {
+double maxRelativeEdgeError(const Suture& s)
+{
+    double m = 0;
+    for (int p = 0; p < s.pieceCount(); ++p) {
+        const auto& x = s.positions(p);
+        const auto& r = s.restLengths(p);
+        for (std::size_t i = 0; i < r.size(); ++i) m = std::max(m, std::abs((x[i + 1] - x[i]).norm() / r[i] - 1.0));
+    }
+    return m;
+}
+}  // namespace
+
+void TstSutureChain::definitionDefaults()
+{
+    const SutureDef def = defaultSutureDef();
+    QVERIFY(def.length_mm >= 20.0);
+    QVERIFY(def.segmentLength_mm <= 0.1);
+    // EA / breaking: 10-0 nylon breaks near 25 % strain (polyamide: 20-40 %).
+    const double breakStrain = def.breakingTension_uN / def.axialStiffness_uN;
+    QVERIFY(breakStrain > 0.15 && breakStrain < 0.4);
+    QCOMPARE(def.breakingTension_uN, 2.35e5);  // 0.024 kgf = 0.235 N
+    Suture s(def);
+    QCOMPARE(s.pieceCount(), 1);
+    QVERIFY(std::abs(s.pieceLength(0) - s.swageArc(0) - def.length_mm) < 1e-9);
+    QVERIFY(maxRelativeEdgeError(s) < 1e-12);
+}
+
+void TstSutureChain::definitionRejects()
+{
+    auto expectField = [](SutureDef d, const char* field) {
+        try {
+            validate(d);
+            QFAIL("accepted a bad definition");
+        } catch (const DefinitionError& e) {
+            QCOMPARE(QString::fromStdString(e.field()), QString::fromLatin1(field));
+        }
+    };
+    SutureDef d;
+    d.length_mm = 10;
+    expectField(d, "SutureDef.length_mm");
+    d = SutureDef{};
+    d.segmentLength_mm = 0.2;
+    expectField(d, "SutureDef.segmentLength_mm");
+    d = SutureDef{};
+    d.needleArcFraction = 0.9;
+    expectField(d, "SutureDef.needleArcFraction");
+    d = SutureDef{};
+    d.needleEdges = 0;
+    expectField(d, "SutureDef.needleEdges");
+}
+
+void TstSutureChain::needleIsThreeEighthsCircle()
+{
+    const SutureDef def;
+    Suture s(def, {0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+    const auto& x = s.positions(0);
+    const int nn = s.needleEdgeCount(0);
+    QCOMPARE(nn, def.needleEdges);
+    // Chord from tip to swage.
+    QVERIFY(std::abs((x[0] - x[nn]).norm() - def.needleChord_mm) < 1e-12);
+    // All needle nodes on one circle of the stated radius, in one plane.
+    const double R = needleRadius(def);
+    const Vec3 c = x[nn] + R * Vec3(0, 1, 0);
+    for (int k = 0; k <= nn; ++k) QVERIFY(std::abs((x[k] - c).norm() - R) < 1e-12);
+    // Arc angle 3/8 of a full turn.
+    const double ang = std::acos((x[0] - c).normalized().dot((x[nn] - c).normalized()));
+    QVERIFY(std::abs(ang - (2 * std::numbers::pi - 0.75 * std::numbers::pi)) < 1e-9
+            || std::abs(ang - 0.75 * std::numbers::pi) < 1e-9);
+    // The thread leaves the swage tangentially.
+    const Vec3 tangent = (x[nn] - c).cross(Vec3(0, 0, 1)).normalized();
+    QVERIFY(std::abs(std::abs(tangent.dot((x[nn + 1] - x[nn]).normalized())) - 1.0) < 1e-9);
+}
+
+void TstSutureChain::freeEndFollowsTheLeader()
+{
+    // Paper: the follower moves to edge length along the line from the leader's
+    // new position to its own old position. Without gravity or contacts that is
+    // exactly the whole motion of a free tail.
+    Suture s;
+    s.setGravityEnabled(false);
+    s.setSelfContactEnabled(false);
+    const double tail = s.pieceLength(0);
+    const int g = s.grasp(0, tail, s.pointAt(0, tail));
+    const auto before = s.positions(0);
+    const Vec3 p = before.back() + Vec3(0.3, 0.4, -0.2);
+    s.moveHard(g, p);
+    s.step(1e-3);
+    const auto& x = s.positions(0);
+    const int n = int(x.size());
+    const auto& r = s.restLengths(0);
+    // The grasped edge is placed through the point; each follower below it
+    // lies on the segment from its leader to its old position.
+    const int nn = s.needleEdgeCount(0);
+    for (int i = n - 3; i >= nn; --i) {
+        const Vec3 expect = x[i + 1] + r[i] * (before[i] - x[i + 1]).normalized();
+        QVERIFY2((x[i] - expect).norm() < 1e-9, qPrintable(QString::number(i)));
+    }
+    QVERIFY((x[n - 1] - p).norm() < 1e-12);
+    // The needle stays rigid: its polygon keeps its chord and edge lengths.
+    QVERIFY(std::abs((x[0] - x[nn]).norm() - (before[0] - before[nn]).norm()) < 1e-9);
+}
+
+void TstSutureChain::inextensibleUnderRandomMotion()
+{
+    // Two hard constraints and a drape wander at random; the thread between them
+    // is never pulled taut (kept at under 80 % of the free length), so no stretch
+    // and no break: every edge stays at its length to 1e-6 relative (checked every step).
+    std::mt19937_64 rng(4);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int trial = 0; trial < 4; ++trial) {
+        Suture s;
+        s.setGravityEnabled(trial % 2 == 0);
+        const double sa = s.swageArc(0) + 2.0 + trial, sb = sa + 8.0, sc = sb + 5.0;
+        const int a = s.grasp(0, sa, s.pointAt(0, sa));
+        const int b = s.grasp(0, sb, s.pointAt(0, sb), trial % 3 == 0 ? Vec3(0, 0, 1) : Vec3::Zero());
+        const int c = s.drape(0, sc, s.pointAt(0, sc), {0, 0, 1});
+        Vec3 pa = s.constraint(a).point, pb = s.constraint(b).point, pc = s.constraint(c).point;
+        for (int k = 0; k < 300; ++k) {
+            const Vec3 da(u(rng), u(rng), u(rng)), db(u(rng), u(rng), u(rng)), dc(u(rng), u(rng), u(rng));
+            Vec3 na = pa + 0.15 * da, nb = pb + 0.15 * db;
+            if ((nb - na).norm() > 0.8 * (sb - sa)) nb = na + (nb - na).normalized() * 0.8 * (sb - sa);
+            Vec3 nc = pc + 0.15 * dc;
+            if ((nc - nb).norm() > 0.8 * (sc - sb)) nc = nb + (nc - nb).normalized() * 0.8 * (sc - sb);
+            pa = na, pb = nb, pc = nc;
+            s.moveHard(a, pa);
+            s.moveHard(b, pb, trial % 3 == 0 ? Vec3(u(rng), u(rng), 1.0) : Vec3::Zero());
+            if (s.constraint(c).active) s.moveDrape(c, pc, {0, 0, 1});
+            s.step(1e-3);
+            QCOMPARE(s.pieceCount(), 1);
+            const double err = maxRelativeEdgeError(s);
+            QVERIFY2(err < 1e-6, qPrintable(QStringLiteral("trial %1 step %2: %3").arg(trial).arg(k).arg(err)));
+            QVERIFY((s.pointAt(0, s.constraint(a).s) - pa).norm() < 1e-9);
+            QVERIFY((s.pointAt(0, s.constraint(b).s) - pb).norm() < 1e-9);
+        }
+    }
+}
+
+QTEST_GUILESS_MAIN(TstSutureChain)
+#include "tst_suture_chain.moc"
