@@ -1,3 +1,6 @@
 # simcore/suture tests
 microsim_add_test(tst_suture_chain SOURCES tst_suture_chain.cpp LIBS simcore LABEL simcore)
 microsim_add_test(tst_suture_constraints SOURCES tst_suture_constraints.cpp LIBS simcore LABEL simcore)
+microsim_add_test(tst_knot SOURCES tst_knot.cpp LIBS simcore LABEL simcore)
+microsim_add_test(tst_suture_gravity SOURCES tst_suture_gravity.cpp LIBS simcore LABEL simcore)
+microsim_add_test(tst_suture_tissue SOURCES tst_suture_tissue.cpp LIBS simcore LABEL simcore)

@@ -63,7 +63,7 @@ void TstSutureChain::definitionRejects()
     d.length_mm = 10;
     expectField(d, "SutureDef.length_mm");
     d = SutureDef{};
-    d.segmentLength_mm = 0.2;
+    d.segmentLength_mm = 0.6;
     expectField(d, "SutureDef.segmentLength_mm");
     d = SutureDef{};
     d.needleArcFraction = 0.9;

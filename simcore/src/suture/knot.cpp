@@ -51,16 +51,25 @@ std::vector<Crossing> diagram(const std::vector<Vec3>& closed, const Vec3& view)
     std::vector<double> X(n), Y(n), Z(n);
     for (int i = 0; i < n; ++i) X[i] = closed[i].dot(e1), Y[i] = closed[i].dot(e2), Z[i] = closed[i].dot(v);
     std::vector<Crossing> out;
+    // Sweep over x: only segments whose x-ranges overlap are tested.
+    std::vector<double> lo(n), hi(n);
+    std::vector<int> order(n);
     for (int i = 0; i < n; ++i) {
         const int i1 = (i + 1) % n;
+        lo[i] = std::min(X[i], X[i1]);
+        hi[i] = std::max(X[i], X[i1]);
+        order[i] = i;
+    }
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return lo[a] < lo[b]; });
+    for (int a = 0; a < n; ++a) {
+        const int i = order[a], i1 = (i + 1) % n;
         const double ax = X[i], ay = Y[i], bx = X[i1], by = Y[i1];
-        const double minx = std::min(ax, bx), maxx = std::max(ax, bx), miny = std::min(ay, by), maxy = std::max(ay, by);
-        for (int j = i + 2; j < n; ++j) {
-            const int j1 = (j + 1) % n;
-            if (j1 == i) continue;
+        const double miny = std::min(ay, by), maxy = std::max(ay, by);
+        for (int b = a + 1; b < n && lo[order[b]] <= hi[i]; ++b) {
+            const int j = order[b], j1 = (j + 1) % n;
+            if (j1 == i || i1 == j) continue;
             const double cx = X[j], cy = Y[j], dx = X[j1], dy = Y[j1];
-            if (std::max(cx, dx) < minx || std::min(cx, dx) > maxx || std::max(cy, dy) < miny || std::min(cy, dy) > maxy)
-                continue;
+            if (std::max(cy, dy) < miny || std::min(cy, dy) > maxy) continue;
             const double rx = bx - ax, ry = by - ay, sx = dx - cx, sy = dy - cy;
             const double den = rx * sy - ry * sx;
             if (den == 0.0) continue;
@@ -172,10 +181,10 @@ long long knotDeterminant(const std::vector<Vec3>& thread, const Vec3& viewDirec
     return determinant(cr);
 }
 
-KnotResult recogniseKnot(const std::vector<Vec3>& t, const Vec3& viewDirection, const KnotParams& prm)
+KnotResult recogniseKnot(const std::vector<Vec3>& tIn, const Vec3& viewDirection, const KnotParams& prm)
 {
     KnotResult res;
-    res.determinant = knotDeterminant(t, viewDirection, &res.crossings);
+    res.determinant = knotDeterminant(tIn, viewDirection, &res.crossings);
     if (res.determinant == 1) return res;
 
     long long rest = res.determinant;
@@ -187,7 +196,13 @@ KnotResult recogniseKnot(const std::vector<Vec3>& t, const Vec3& viewDirection, 
         return res;
     }
 
-    // Contacts between strands.
+    // Contacts between strands, on the thread resampled to no finer than a
+    // quarter of the contact distance (a finely sampled input would only
+    // multiply the contact pairs).
+    std::vector<Vec3> t{tIn.front()};
+    for (std::size_t i = 1; i + 1 < tIn.size(); ++i)
+        if ((tIn[i] - t.back()).norm() >= 0.25 * prm.contactDistance_mm) t.push_back(tIn[i]);
+    t.push_back(tIn.back());
     const int m = int(t.size()) - 1;
     std::vector<double> arc(t.size(), 0.0);
     double maxEdge = 0;
@@ -207,6 +222,10 @@ KnotResult recogniseKnot(const std::vector<Vec3>& t, const Vec3& viewDirection, 
         const Vec3 c = 0.5 * (t[i] + t[i + 1]);
         hash.query(c - ext, c + ext, [&](std::int32_t j) {
             if (j <= i || arc[j] - arc[i + 1] < prm.minArcSeparation_mm) return;
+            const Vec3 lo = t[i].cwiseMin(t[i + 1]) - Vec3::Constant(prm.contactDistance_mm);
+            const Vec3 hi = t[i].cwiseMax(t[i + 1]) + Vec3::Constant(prm.contactDistance_mm);
+            const Vec3 qlo = t[j].cwiseMin(t[j + 1]), qhi = t[j].cwiseMax(t[j + 1]);
+            if ((qlo.array() > hi.array()).any() || (qhi.array() < lo.array()).any()) return;
             if (closestSegmentSegment(t[i], t[i + 1], t[j], t[j + 1]).distance < prm.contactDistance_mm) pairs.push_back({i, j});
         });
     }

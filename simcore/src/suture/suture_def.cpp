@@ -19,8 +19,10 @@ void need(bool ok, const char* field, const std::string& reason)
 void validate(const SutureDef& d)
 {
     need(d.length_mm >= 20.0, "length_mm", "must be at least 20 mm, got " + std::to_string(d.length_mm));
-    need(d.segmentLength_mm > 0 && d.segmentLength_mm <= 0.1, "segmentLength_mm",
-         "must be in (0, 0.1] mm, got " + std::to_string(d.segmentLength_mm));
+    // 0.1 mm is the limit where the thread is in contact or knotted (the default);
+    // coarser threads are accepted for kinematic uses and benchmarks.
+    need(d.segmentLength_mm > 0 && d.segmentLength_mm <= 0.5, "segmentLength_mm",
+         "must be in (0, 0.5] mm, got " + std::to_string(d.segmentLength_mm));
     need(d.diameter_mm > 0 && d.diameter_mm < d.segmentLength_mm, "diameter_mm",
          "must be positive and below segmentLength_mm, got " + std::to_string(d.diameter_mm));
     need(d.axialStiffness_uN > 0, "axialStiffness_uN", "must be positive");

@@ -7,8 +7,9 @@ namespace simcore {
 
 struct SutureDef {
     double length_mm = 25.0;           // thread length behind the needle's swage (>= 20)
-    // Edge length of the articulated thread. The issue asks for at most 0.1 mm where
-    // the thread is in contact or knotted; the whole thread uses it (no adaptivity).
+    // Edge length of the articulated thread, mm. At most 0.1 mm where the thread is
+    // in contact or knotted: the default, used along the whole thread (no adaptive
+    // refinement). Up to 0.5 mm is accepted for kinematic-only uses.
     double segmentLength_mm = 0.1;
     // USP 10-0 diameter range is 0.020-0.029 mm; the scene uses the lower limit.
     double diameter_mm = 0.02;

@@ -1,0 +1,184 @@
+// Gravity and contact: the hanging thread is a catenary, free stretches settle
+// on forceps and vessels without penetrating, and the thread does not pass
+// through itself.
+#include <simcore/suture/suture.h>
+#include <simcore/tissue/vessel_builder.h>
+
+#include <simcore/math/closest_points.h>
+
+#include <QtTest>
+
+#include <cmath>
+
+using namespace simcore;
+
+class TstSutureGravity : public QObject {
+    Q_OBJECT
+private slots:
+    void hangingThreadIsCatenary();
+    void settlesOnForcepsWithoutPenetrating();
+    void settlesOnVesselWithoutPenetrating();
+    void selfContactHoldsCrossing();
+};
+
+namespace {
+double edgeError(const Suture& s)
+{
+    double m = 0;
+    for (int p = 0; p < s.pieceCount(); ++p) {
+        const auto& x = s.positions(p);
+        const auto& r = s.restLengths(p);
+        for (std::size_t i = 0; i < r.size(); ++i) m = std::max(m, std::abs((x[i + 1] - x[i]).norm() / r[i] - 1.0));
+    }
+    return m;
+}
+}  // namespace
+
+void TstSutureGravity::hangingThreadIsCatenary()
+{
+    // Inextensible uniform chain held at two points at equal height, span D,
+    // length l: y(x) = a cosh(x/a) - a cosh(D/2a), with l = 2 a sinh(D / 2a).
+    Suture s;
+    s.setSelfContactEnabled(false);
+    const double l = 10.0, D = 8.0;
+    const double sb = s.pieceLength(0), sa = sb - l;  // the far end of the thread: no tail beyond b
+    const Vec3 A(0, 0, 0), B(D, 0, 0);
+    const int a = s.grasp(0, sa, A);
+    const int b = s.grasp(0, sb, B);
+    for (int k = 0; k < 3000; ++k) s.step(1e-3);
+    QVERIFY(edgeError(s) < 1e-6);
+    double lo = 0.1, hi = 100.0;  // bisection on a
+    for (int it = 0; it < 200; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (2 * mid * std::sinh(D / (2 * mid)) > l ? lo : hi) = mid;
+    }
+    const double ca = 0.5 * (lo + hi);
+    const double sag = ca * (std::cosh(D / (2 * ca)) - 1.0);
+    const auto& x = s.positions(0);
+    double worst = 0, lowest = 0;
+    const int ea = int((sa - s.swageArc(0)) / 0.1) + s.needleEdgeCount(0);
+    for (int i = ea + 1; i < int(x.size()) - 1; ++i) {
+        const double u = x[i].x() - 0.5 * D;
+        const double expect = ca * std::cosh(u / ca) - ca * std::cosh(D / (2 * ca));
+        worst = std::max(worst, std::abs(x[i].z() - expect));
+        lowest = std::min(lowest, x[i].z());
+        QVERIFY(std::abs(x[i].y()) < 1e-9);
+    }
+    qInfo("catenary a = %.4f mm, sag %.4f mm, simulated lowest %.4f mm, max deviation %.4f mm", ca, sag, -lowest, worst);
+    QVERIFY(std::abs(-lowest - sag) < 0.01 * sag);
+    QVERIFY(worst < 0.02 * sag);
+    QVERIFY(s.constraint(a).active && s.constraint(b).active);
+}
+
+void TstSutureGravity::settlesOnForcepsWithoutPenetrating()
+{
+    // Forceps jaw below the thread (capsule of 0.15 mm radius along y); the thread
+    // is held at one point to the side and falls over the jaw.
+    Suture s;
+    s.setSelfContactEnabled(false);
+    const CapsuleObstacle jaw{{2.0, -3.0, -1.0}, {2.0, 3.0, -1.0}, 0.15};
+    s.addCapsule(jaw);
+    const double sa = s.swageArc(0) + 5.0;
+    const int a = s.grasp(0, sa, s.pointAt(0, sa));
+    Q_UNUSED(a);
+    const double r = 0.5 * s.def().diameter_mm;
+    double minClear = 1e9;
+    for (int k = 0; k < 1500; ++k) {
+        s.step(1e-3);
+        QVERIFY(edgeError(s) < 1e-6);
+    }
+    const auto& x = s.positions(0);
+    int resting = 0;
+    for (const auto& p : x) {
+        const Vec3 q = jaw.a + closestOnSegment(p, jaw.a, jaw.b) * (jaw.b - jaw.a);
+        const double clear = (p - q).norm() - jaw.radius - r;
+        minClear = std::min(minClear, clear);
+        resting += clear < 0.01;
+    }
+    qInfo("forceps: min clearance %.2e mm, %d nodes resting on the jaw", minClear, resting);
+    QVERIFY(minClear > -0.1 * r);  // not into the jaw by more than a tenth of the thread radius
+    QVERIFY(resting >= 3);         // it does lie on the jaw
+    // The part past the jaw hangs down on the far side.
+    QVERIFY(x.back().z() < -2.0 && x.back().x() > 2.0);
+}
+
+void TstSutureGravity::settlesOnVesselWithoutPenetrating()
+{
+    VesselDef vd = defaultVesselDef();
+    vd.rings = 12;
+    vd.nodesPerRing = 16;
+    const BuiltVessel v = buildVessel(vd);
+    const MassSpringState st = restState(v.mesh);
+    Suture s;
+    s.setSelfContactEnabled(false);
+    s.setSurface(0, {&st.positions, &v.mesh.triangles, true});
+    // Thread held at two points 1.5 mm above the vessel on either side: 4 mm of thread
+    // over a 3 mm span, so it sags onto the vessel (axis along x at y = z = 0).
+    const double sa = s.swageArc(0) + 8.0, sb = sa + 4.0;
+    s.grasp(0, sa, {-3.0, -1.5, 1.0});
+    s.grasp(0, sb, {-3.0, 1.5, 1.0});
+    for (int k = 0; k < 1500; ++k) s.step(1e-3);
+    QVERIFY(edgeError(s) < 1e-6);
+    const double r = 0.5 * s.def().diameter_mm;
+    const double facet = vd.outerRadius_mm * std::cos(3.14159265358979 / vd.nodesPerRing);
+    const auto& x = s.positions(0);
+    double minClear = 1e9;
+    int resting = 0;
+    for (const auto& p : x) {
+        if (p.x() < vd.origin.x() || p.x() > vd.origin.x() + vd.length_mm) continue;
+        // distance to the triangle mesh, signed by the outward normal
+        double best = 1e9;
+        for (const auto& t : v.mesh.triangles) {
+            const auto h = closestPointTriangle(p, st.positions[t[0]], st.positions[t[1]], st.positions[t[2]]);
+            if (h.distance < std::abs(best)) {
+                const Vec3 n = (st.positions[t[1]] - st.positions[t[0]]).cross(st.positions[t[2]] - st.positions[t[0]]);
+                best = (p - h.point).dot(n) >= 0 ? h.distance : -h.distance;
+            }
+        }
+        minClear = std::min(minClear, best - r);
+        resting += best - r < 0.01;
+        QVERIFY(std::hypot(p.y(), p.z()) > facet - 1e-3);  // never inside the wall
+    }
+    qInfo("vessel: min clearance %.2e mm, %d nodes resting on the vessel", minClear, resting);
+    QVERIFY(minClear > -0.1 * r);
+    QVERIFY(resting >= 5);
+}
+
+void TstSutureGravity::selfContactHoldsCrossing()
+{
+    // One stretch of the thread held straight along x at z = 0; a later stretch
+    // held across it along y, 0.5 mm higher, with enough slack to sag 1.5 mm:
+    // it must come to rest on the lower stretch, not pass through it.
+    for (bool contact : {true, false}) {
+        Suture s;
+        s.setSelfContactEnabled(contact);
+        const double s1 = s.swageArc(0) + 1.0, s2 = s1 + 6.0, s3 = s2 + 5.0, s4 = s3 + 6.0;
+        s.grasp(0, s1, {0, 0, 0});
+        s.grasp(0, s2, {6, 0, 0});
+        s.grasp(0, s3, {3, -2.5, 0.5});
+        s.grasp(0, s4, {3, 2.5, 0.5});
+        for (int k = 0; k < 1500; ++k) s.step(1e-3);
+        QVERIFY(edgeError(s) < 1e-6);
+        const auto& x = s.positions(0);
+        const int e1 = s.needleEdgeCount(0) + 10, e2 = e1 + 60, e3 = e2 + 50, e4 = e3 + 60;
+        double minDist = 1e9, zAtCrossing = 0;
+        for (int i = e1; i < e2; ++i)
+            for (int j = e3; j < e4; ++j) {
+                const auto r = closestSegmentSegment(x[i], x[i + 1], x[j], x[j + 1]);
+                if (r.distance < minDist) minDist = r.distance, zAtCrossing = r.onQ.z() - r.onP.z();
+            }
+        qInfo("self-contact %d: closest approach %.4f mm, upper minus lower at it %.4f mm", int(contact), minDist, zAtCrossing);
+        if (contact) {
+            QVERIFY(minDist > 0.9 * s.def().diameter_mm);
+            QVERIFY(zAtCrossing > 0.0);
+        } else {
+            // Control: without self-contact the upper stretch falls through.
+            bool below = false;
+            for (int j = e3; j < e4; ++j) below |= std::abs(x[j].y()) < 0.1 && x[j].z() < -0.5;
+            QVERIFY(below);
+        }
+    }
+}
+
+QTEST_GUILESS_MAIN(TstSutureGravity)
+#include "tst_suture_gravity.moc"
