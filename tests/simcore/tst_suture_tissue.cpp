@@ -168,9 +168,13 @@ void TstSutureTissue::tighteningStitchDrawsVesselsTogether()
     const auto tl = topTriangle(vl, sl.positions, -0.1), tr = topTriangle(vr, sr.positions, 0.7);
     const Vec3 third{1.0 / 3, 1.0 / 3, 1.0 / 3};
     auto cut = [](const std::vector<Vec3>& x, const BuiltVessel& v, int ring) {
-        Vec3 c = Vec3::Zero();
-        for (int k = 0; k < v.layout.nodesPerRing; ++k) c += x[v.layout.node(0, ring, k)];
-        return c / v.layout.nodesPerRing;
+        double cx = 0, cy = 0, cz = 0;
+        for (int k = 0; k < v.layout.nodesPerRing; ++k) {
+            const Vec3& p = x[v.layout.node(0, ring, k)];
+            cx += p.x(), cy += p.y(), cz += p.z();
+        }
+        const double n = v.layout.nodesPerRing;
+        return Vec3(cx / n, cy / n, cz / n);
     };
     const double gap0 = (cut(sr.positions, vr, vr.layout.rings - 1) - cut(sl.positions, vl, vl.layout.rings - 1)).norm();
     // Forceps A - left wall - right wall - forceps B; both forceps straight above their walls.

@@ -15,7 +15,17 @@ Vec3 unitOr(const Vec3& v, const Vec3& fallback)
 
 // Follow-the-leader sweeps (FABRIK between two pinned nodes): every pass is
 // exact but the last edge, so it converges from any start where Newton may not.
-void sweepRuns(std::vector<Vec3>& x, const std::vector<double>& rest, const std::vector<double>& invMass, int first, int last)
+double runError(const std::vector<Vec3>& x, const std::vector<double>& rest, int from, int to)
+{
+    double e = 0.0;
+    for (int i = from; i < to; ++i) e = std::max(e, std::abs((x[i + 1] - x[i]).norm() / rest[i] - 1.0));
+    return e;
+}
+
+// oneSidedOnly: sweep only the runs with a single pinned neighbour (free tails),
+// which one follow-the-leader pass from the pin makes exact.
+void sweepRuns(std::vector<Vec3>& x, const std::vector<double>& rest, const std::vector<double>& invMass, int first, int last,
+               bool oneSidedOnly, double tolerance)
 {
     for (int a = first; a <= last;) {
         if (invMass[a] <= 0) {
@@ -25,6 +35,10 @@ void sweepRuns(std::vector<Vec3>& x, const std::vector<double>& rest, const std:
         int b = a;
         while (b + 1 <= last && invMass[b + 1] > 0) ++b;
         const bool left = a > first, right = b < last;
+        if ((oneSidedOnly && left == right) || runError(x, rest, std::max(a - 1, first), std::min(b + 1, last)) < tolerance) {
+            a = b + 1;
+            continue;
+        }
         auto up = [&](int from, int to) {
             for (int i = from; i <= to; ++i) x[i] = x[i - 1] + rest[i - 1] * unitOr(x[i] - x[i - 1], Vec3::UnitX());
         };
@@ -35,7 +49,7 @@ void sweepRuns(std::vector<Vec3>& x, const std::vector<double>& rest, const std:
             for (int pass = 0; pass < 400; ++pass) {
                 up(a, b);
                 down(b, a);
-                if (std::abs((x[a] - x[a - 1]).norm() / rest[a - 1] - 1.0) < 1e-12) break;
+                if (std::abs((x[a] - x[a - 1]).norm() / rest[a - 1] - 1.0) < 1e-8) break;
             }
         } else if (left) {
             up(a, b);
@@ -142,9 +156,9 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
 double projectChainLengths(std::vector<Vec3>& x, const std::vector<double>& rest, const std::vector<double>& invMass,
                            int first, int last, ChainProjectionWork& w, int maxIterations, double tolerance)
 {
-    double err = newton(x, rest, invMass, first, last, w, std::min(maxIterations, 8), tolerance);
+    double err = newton(x, rest, invMass, first, last, w, std::min(maxIterations, 20), tolerance);
     if (err < tolerance) return err;
-    sweepRuns(x, rest, invMass, first, last);
+    sweepRuns(x, rest, invMass, first, last, false, tolerance);
     return newton(x, rest, invMass, first, last, w, maxIterations, tolerance);
 }
 

@@ -664,10 +664,12 @@ Suture::Suture(const SutureDef& def, const Vec3& swage, const Vec3& direction, c
     const double seg = def.length_mm / nt;
     for (int k = 1; k <= nt; ++k) pc.x.push_back(swage + A * (seg * k));
     for (int k = 0; k + 1 < int(pc.x.size()); ++k) pc.rest.push_back((pc.x[k + 1] - pc.x[k]).norm());
+    // Equal weights in the length projection: with the needle's physical mass
+    // (600 times a thread node) Newton's basin shrinks so much that it needs
+    // the slow fallback nearly every step. The needle's inertia is not modelled.
     const double area = std::numbers::pi * 0.25 * def.diameter_mm * def.diameter_mm;
     const double threadNode = def.density_g_per_mm3 * area * seg;
-    const double needleNode = def.needleMass_g / (nn + 1);
-    for (int k = 0; k < int(pc.x.size()); ++k) pc.baseInvMass.push_back(1.0 / (k <= nn ? needleNode : threadNode));
+    pc.baseInvMass.assign(pc.x.size(), 1.0 / threadNode);
     pc.vel.assign(pc.x.size(), Vec3::Zero());
     pc.pinned.assign(pc.x.size(), 0);
     d->rebuildArc(pc);

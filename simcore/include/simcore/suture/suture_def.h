@@ -30,7 +30,7 @@ struct SutureDef {
     double needleMass_g = 2.0e-4;      // 0.2 mg stainless steel needle
     // Dynamics of the free stretches (position-based, exact edge lengths).
     Vec3 gravity_mm_per_s2{0.0, 0.0, -9810.0};
-    double velocityDamping = 0.02;     // fraction of the velocity removed per step, dimensionless [0, 1]
+    double velocityDamping = 0.1;      // fraction of the velocity removed per step, dimensionless [0, 1]
     int contactIterations = 2;         // contact / length alternations per step (>= 1)
     // Soft constraints let go when the thread leaves them: pierce when the thread
     // end passes the hole, drape when the thread pulls away from the object.
