@@ -46,7 +46,15 @@ void sweepRuns(std::vector<Vec3>& x, const std::vector<double>& rest, const std:
             for (int i = from; i >= to; --i) x[i] = x[i + 1] + rest[i] * unitOr(x[i] - x[i + 1], Vec3::UnitX());
         };
         if (left && right) {
-            for (int pass = 0; pass < 400; ++pass) {
+            for (int pass = 0; pass < 4000; ++pass) {
+                if (pass == 50) {
+                    // A chain folded onto one line stays on it under these
+                    // sweeps: bow it out of the line once.
+                    const Vec3 axis = unitOr(x[b + 1] - x[a - 1], Vec3::UnitX());
+                    const Vec3 p1 = axis.unitOrthogonal(), p2 = axis.cross(p1);
+                    for (int i = a; i <= b; ++i)
+                        x[i] += 0.3 * rest[i - 1] * (std::sin(0.7 * i) * p1 + std::cos(1.3 * i) * p2);
+                }
                 up(a, b);
                 down(b, a);
                 if (std::abs((x[a] - x[a - 1]).norm() / rest[a - 1] - 1.0) < 1e-8) break;
