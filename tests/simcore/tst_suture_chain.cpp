@@ -3,6 +3,8 @@
 #include <simcore/definition_error.h>
 #include <simcore/suture/suture.h>
 
+#include "suture_test_util.h"
+
 #include <QtTest>
 
 #include <cmath>
@@ -21,19 +23,6 @@ private slots:
     void inextensibleUnderRandomMotion();
 };
 
-namespace {
-double maxRelativeEdgeError(const Suture& s)
-{
-    double m = 0;
-    for (int p = 0; p < s.pieceCount(); ++p) {
-        const auto& x = s.positions(p);
-        const auto& r = s.restLengths(p);
-        for (std::size_t i = 0; i < r.size(); ++i) m = std::max(m, std::abs((x[i + 1] - x[i]).norm() / r[i] - 1.0));
-    }
-    return m;
-}
-}  // namespace
-
 void TstSutureChain::definitionDefaults()
 {
     const SutureDef def = defaultSutureDef();
@@ -46,7 +35,7 @@ void TstSutureChain::definitionDefaults()
     Suture s(def);
     QCOMPARE(s.pieceCount(), 1);
     QVERIFY(std::abs(s.pieceLength(0) - s.swageArc(0) - def.length_mm) < 1e-9);
-    QVERIFY(maxRelativeEdgeError(s) < 1e-12);
+    QVERIFY(test::maxRelativeEdgeError(s) < 1e-12);
 }
 
 void TstSutureChain::definitionRejects()
@@ -151,7 +140,7 @@ void TstSutureChain::inextensibleUnderRandomMotion()
             if (s.constraint(c).active) s.moveDrape(c, pc, {0, 0, 1});
             s.step(1e-3);
             QCOMPARE(s.pieceCount(), 1);
-            const double err = maxRelativeEdgeError(s);
+            const double err = test::maxRelativeEdgeError(s);
             QVERIFY2(err < 1e-6, qPrintable(QStringLiteral("trial %1 step %2: %3").arg(trial).arg(k).arg(err)));
             QVERIFY((s.pointAt(0, s.constraint(a).s) - pa).norm() < 1e-9);
             QVERIFY((s.pointAt(0, s.constraint(b).s) - pb).norm() < 1e-9);

@@ -2,6 +2,8 @@
 // two hard constraints and breaking, a soft constraint between two hard ones.
 #include <simcore/suture/suture.h>
 
+#include "suture_test_util.h"
+
 #include <QtTest>
 
 #include <cmath>
@@ -29,16 +31,6 @@ struct Wall {
     }
 };
 
-double edgeError(const Suture& s)
-{
-    double m = 0;
-    for (int p = 0; p < s.pieceCount(); ++p) {
-        const auto& x = s.positions(p);
-        const auto& r = s.restLengths(p);
-        for (std::size_t i = 0; i < r.size(); ++i) m = std::max(m, std::abs((x[i + 1] - x[i]).norm() / r[i] - 1.0));
-    }
-    return m;
-}
 }  // namespace
 
 void TstSutureConstraints::slidingMovesConstrainedPointByPulledLength()
@@ -71,7 +63,7 @@ void TstSutureConstraints::slidingMovesConstrainedPointByPulledLength()
                  qPrintable(QStringLiteral("step %1: slid %2, pulled %3").arg(k).arg(s0 - s.constraint(p).s).arg(pulled)));
         // The thread passes through the hole at its new arc position.
         QVERIFY((s.pointAt(0, s.constraint(p).s) - hole).norm() < 1e-9);
-        QVERIFY(edgeError(s) < 1e-6);
+        QVERIFY(test::maxRelativeEdgeError(s) < 1e-6);
         QCOMPARE(s.constraint(p).tensionAfter_uN, 0.0);  // frictionless hole, free tail behind it
     }
     QVERIFY(pulled > 2.0);
@@ -151,7 +143,7 @@ void TstSutureConstraints::softBetweenHardSlidesInstead()
         QCOMPARE(s.pieceCount(), 1);
         QVERIFY(s.events().empty());
         QCOMPARE(s.constraint(a).tensionAfter_uN, 0.0);
-        QVERIFY(edgeError(s) < 1e-6);
+        QVERIFY(test::maxRelativeEdgeError(s) < 1e-6);
     }
     // Thread slid through the wall by exactly the pulled 4 mm.
     QVERIFY(std::abs(s.constraint(w).s - (sw + 4.0)) < 1e-9);
@@ -210,7 +202,7 @@ void TstSutureConstraints::releasedPiecesGoOnSimulating()
     const int pb = s.constraint(b).piece;
     QVERIFY(pb == 1 && s.constraint(a).piece == 0);
     for (int k = 0; k < 300; ++k) s.step(1e-3);
-    QVERIFY(edgeError(s) < 1e-6);
+    QVERIFY(test::maxRelativeEdgeError(s) < 1e-6);
     QVERIFY((s.pointAt(0, s.constraint(a).s) - s.constraint(a).point).norm() < 1e-9);
     QVERIFY((s.pointAt(1, s.constraint(b).s) - s.constraint(b).point).norm() < 1e-9);
     // Free ends fell below their jaws.

@@ -6,6 +6,8 @@
 
 #include <simcore/math/closest_points.h>
 
+#include "suture_test_util.h"
+
 #include <QtTest>
 
 #include <cmath>
@@ -21,19 +23,6 @@ private slots:
     void selfContactHoldsCrossing();
 };
 
-namespace {
-double edgeError(const Suture& s)
-{
-    double m = 0;
-    for (int p = 0; p < s.pieceCount(); ++p) {
-        const auto& x = s.positions(p);
-        const auto& r = s.restLengths(p);
-        for (std::size_t i = 0; i < r.size(); ++i) m = std::max(m, std::abs((x[i + 1] - x[i]).norm() / r[i] - 1.0));
-    }
-    return m;
-}
-}  // namespace
-
 void TstSutureGravity::hangingThreadIsCatenary()
 {
     // Inextensible uniform chain held at two points at equal height, span D,
@@ -46,7 +35,7 @@ void TstSutureGravity::hangingThreadIsCatenary()
     const int a = s.grasp(0, sa, A);
     const int b = s.grasp(0, sb, B);
     for (int k = 0; k < 3000; ++k) s.step(1e-3);
-    QVERIFY(edgeError(s) < 1e-6);
+    QVERIFY(test::maxRelativeEdgeError(s) < 1e-6);
     double lo = 0.1, hi = 100.0;  // bisection on a
     for (int it = 0; it < 200; ++it) {
         const double mid = 0.5 * (lo + hi);
@@ -87,7 +76,7 @@ void TstSutureGravity::settlesOnForcepsWithoutPenetrating()
     double minClear = 1e9;
     for (int k = 0; k < 1500; ++k) {
         s.step(1e-3);
-        QVERIFY(edgeError(s) < 1e-6);
+        QVERIFY(test::maxRelativeEdgeError(s) < 1e-6);
     }
     const auto& x = s.positions(0);
     int resting = 0;
@@ -121,7 +110,7 @@ void TstSutureGravity::settlesOnVesselWithoutPenetrating()
     s.grasp(0, sa, {-3.0, -1.5, 1.0});
     s.grasp(0, sb, {-3.0, 1.5, 1.0});
     for (int k = 0; k < 1500; ++k) s.step(1e-3);
-    QVERIFY(edgeError(s) < 1e-6);
+    QVERIFY(test::maxRelativeEdgeError(s) < 1e-6);
     const double r = 0.5 * s.def().diameter_mm;
     const double facet = vd.outerRadius_mm * std::cos(3.14159265358979 / vd.nodesPerRing);
     const auto& x = s.positions(0);
@@ -164,7 +153,7 @@ void TstSutureGravity::selfContactHoldsCrossing()
         s.grasp(0, s3, {3, -2.5, 0.03});
         s.grasp(0, s4, {3, 2.5, 0.03});
         for (int k = 0; k < 1500; ++k) s.step(1e-3);
-        QVERIFY(edgeError(s) < 1e-6);
+        QVERIFY(test::maxRelativeEdgeError(s) < 1e-6);
         const auto& x = s.positions(0);
         const int e1 = s.needleEdgeCount(0) + 10, e2 = e1 + 60, e3 = e2 + 50, e4 = e3 + 60;
         double minDist = 1e9, zAtCrossing = 0;

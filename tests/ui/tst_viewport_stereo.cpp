@@ -5,6 +5,8 @@
 #include <curriculum/scene_loader.h>
 #include <ui/viewport/viewport_widget.h>
 
+#include "viewport_capture.h"
+
 #include <QSignalSpy>
 #include <QtTest>
 
@@ -25,24 +27,8 @@ private:
 };
 
 namespace {
-QImage captureFrame(ui::ViewportWidget& w)
-{
-    QImage last;
-    for (int attempt = 0; attempt < 4; ++attempt) {
-        QSignalSpy spy(&w, &ui::ViewportWidget::captured);
-        w.requestCapture();
-        if (!spy.wait(10000)) continue;
-        last = spy.takeFirst().at(0).value<QImage>();
-        QTest::qWait(30);
-    }
-    return last;
-}
-
-void save(const QImage& img, const QString& name)
-{
-    if (qEnvironmentVariableIsSet("MICROSIM_TEST_OUTPUT"))
-        img.save(qEnvironmentVariable("MICROSIM_TEST_OUTPUT") + QLatin1Char('/') + name);
-}
+using test::captureFrame;
+using test::save;
 
 // Centroid of the vessel-red pixels within columns [x0, x1).
 QPointF vesselCentroid(const QImage& img, int x0, int x1)

@@ -5,6 +5,8 @@
 #include <simcore/tissue/vessel_builder.h>
 #include <ui/viewport/viewport_widget.h>
 
+#include "viewport_capture.h"
+
 #include <QSignalSpy>
 #include <QtTest>
 
@@ -18,25 +20,8 @@ private slots:
 };
 
 namespace {
-QImage captureFrame(ui::ViewportWidget& w)
-{
-    // Several frames may pass before uploaded buffers show; take the latest.
-    QImage last;
-    for (int attempt = 0; attempt < 4; ++attempt) {
-        QSignalSpy spy(&w, &ui::ViewportWidget::captured);
-        w.requestCapture();
-        if (!spy.wait(10000)) continue;
-        last = spy.takeFirst().at(0).value<QImage>();
-        QTest::qWait(30);
-    }
-    return last;
-}
-
-void save(const QImage& img, const QString& name)
-{
-    if (qEnvironmentVariableIsSet("MICROSIM_TEST_OUTPUT"))
-        img.save(qEnvironmentVariable("MICROSIM_TEST_OUTPUT") + QLatin1Char('/') + name);
-}
+using test::captureFrame;
+using test::save;
 
 double hueDistance(const QColor& a, const QColor& b)
 {
