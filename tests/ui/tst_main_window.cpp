@@ -9,6 +9,18 @@
 #include <QSignalSpy>
 #include <QtTest>
 
+namespace {
+db::User trainee()
+{
+    db::User u;
+    u.id = 1;
+    u.name = QStringLiteral("resident1");
+    u.displayName = QStringLiteral("Ana");
+    u.role = db::Role::Trainee;
+    return u;
+}
+}  // namespace
+
 class TstMainWindow : public QObject {
     Q_OBJECT
 private slots:
@@ -18,7 +30,7 @@ private slots:
 
 void TstMainWindow::listsLessonsAndDrawsTheFirst()
 {
-    ui::MainWindow w(db::User{1, QStringLiteral("resident1"), QStringLiteral("Ana"), db::Role::Trainee, true});
+    ui::MainWindow w(trainee());
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     auto* list = w.findChild<QListWidget*>(QStringLiteral("lessonList"));
@@ -43,7 +55,7 @@ void TstMainWindow::listsLessonsAndDrawsTheFirst()
 
 void TstMainWindow::badLessonIsReportedNotFatal()
 {
-    ui::MainWindow w(db::User{1, QStringLiteral("resident1"), QStringLiteral("Ana"), db::Role::Trainee, true});
+    ui::MainWindow w(trainee());
     QVERIFY(!w.openLesson(QStringLiteral("/nonexistent/lesson.json")));
     QVERIFY(w.findChild<QLabel*>(QStringLiteral("lessonTitle"))->text().contains(QStringLiteral("/nonexistent/lesson.json")));
 }
