@@ -2,10 +2,7 @@
 // (and size) the off-axis frusta predict, cross-eyed swaps the halves, anaglyph
 // writes the left eye to red only and the right eye to green/blue only,
 // quad-buffer falls back to mono here, and switching modes leaks no Qt3D nodes.
-#include <curriculum/scene_loader.h>
-#include <ui/viewport/viewport_widget.h>
-
-#include "viewport_capture.h"
+#include "viewport_fixture.h"
 
 #include <QSignalSpy>
 #include <QtTest>
@@ -58,11 +55,9 @@ simcore::Vec3 centreOf(const simcore::RenderObject& o)
 
 void TstViewportStereo::init()
 {
-    snap_ = simcore::restSnapshot(curriculum::loadScene(QStringLiteral("vessel-handling")).def);
+    snap_ = test::VesselScene().snap;
     w_ = std::make_unique<ui::ViewportWidget>();
-    w_->resize(800, 600);
-    w_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
+    QVERIFY(test::showViewport(*w_, {800, 600}));
     w_->showSnapshot(snap_);
     ui::MicroscopeView v = w_->view();
     v.magnification = 10;  // each half 16 mm wide: the 6 mm vessel fits with its disparity

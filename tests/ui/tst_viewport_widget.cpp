@@ -1,13 +1,8 @@
 // Pixels read back from the Qt3D render of a vessel: the vessel is drawn where its
 // nodes project, in its colour; a pull moves it; instruments are drawn from their
 // rigid parts and cast shadows onto the background.
-#include <curriculum/scene_loader.h>
-#include <simcore/tissue/vessel_builder.h>
-#include <ui/viewport/viewport_widget.h>
+#include "viewport_fixture.h"
 
-#include "viewport_capture.h"
-
-#include <QSignalSpy>
 #include <QtTest>
 
 class TstViewportWidget : public QObject {
@@ -21,7 +16,9 @@ private slots:
 
 namespace {
 using test::captureFrame;
+using test::nodePosition;
 using test::save;
+using test::showViewport;
 
 double hueDistance(const QColor& a, const QColor& b)
 {
@@ -34,36 +31,13 @@ bool looksLikeVessel(const QColor& c)
     return hueDistance(c, ui::ViewportWidget::colourFor(simcore::SurfaceTag::Outer)) < 15 && c.red() > c.green() + 40;
 }
 
-struct Fixture {
-    curriculum::LoadedScene scene = curriculum::loadScene(QStringLiteral("vessel-handling"));
-    simcore::BuiltVessel built = simcore::buildVessel(scene.def.vessels.front().vessel);
-    simcore::RenderSnapshot snap = simcore::restSnapshot(scene.def);
-
-    // The node of the outer hull at this ring that is highest (faces the microscope).
-    int topNode(int ring) const
-    {
-        const auto& L = built.layout;
-        int top = -1;
-        double bestZ = -1e9;
-        for (int k = 0; k < L.nodesPerRing; ++k) {
-            const int i = L.node(0, ring, k);
-            if (built.mesh.restPositions[i].z() > bestZ) {
-                bestZ = built.mesh.restPositions[i].z();
-                top = i;
-            }
-        }
-        return top;
-    }
-};
 }  // namespace
 
 void TstViewportWidget::vesselPixelsHaveVesselColour()
 {
-    Fixture f;
+    test::VesselScene f;
     ui::ViewportWidget w;
-    w.resize(800, 600);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(showViewport(w, {800, 600}));
     w.showSnapshot(f.snap);
     w.resetView();
     const QImage img = captureFrame(w);
@@ -87,11 +61,9 @@ void TstViewportWidget::vesselPixelsHaveVesselColour()
 
 void TstViewportWidget::pullChangesImage()
 {
-    Fixture f;
+    test::VesselScene f;
     ui::ViewportWidget w;
-    w.resize(800, 600);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(showViewport(w, {800, 600}));
     w.showSnapshot(f.snap);
     w.resetView();
     const QImage before = captureFrame(w);
@@ -120,7 +92,7 @@ void TstViewportWidget::pullChangesImage()
     // The pulled end's top node is now drawn where it moved to, and where it was
     // before there is no vessel any more.
     const int end = f.topNode(L.rings - 3);  // pulled 0.96 mm, about twice the radius
-    const simcore::Vec3 moved(pos[3 * std::size_t(end)], pos[3 * std::size_t(end) + 1], pos[3 * std::size_t(end) + 2]);
+    const simcore::Vec3 moved = nodePosition(pos, end);
     const QColor now = after.pixelColor(w.projectToPixel(moved).toPoint());
     QVERIFY2(looksLikeVessel(now), qPrintable(now.name()));
     const QColor vacated = after.pixelColor(w.projectToPixel(f.built.mesh.restPositions[end]).toPoint());
@@ -131,12 +103,10 @@ void TstViewportWidget::pullChangesImage()
 
 void TstViewportWidget::instrumentsAndTheirShadows()
 {
-    Fixture f;
+    test::VesselScene f;
     f.snap.instruments = simcore::defaultInstruments();
     ui::ViewportWidget w;
-    w.resize(800, 600);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(showViewport(w, {800, 600}));
     w.showSnapshot(f.snap);
     ui::MicroscopeView v = w.view();
     v.magnification = 10;  // wide enough for the shafts and their shadows
@@ -171,11 +141,9 @@ void TstViewportWidget::instrumentsAndTheirShadows()
 
 void TstViewportWidget::cutEndShowsWallThickness()
 {
-    Fixture f;
+    test::VesselScene f;
     ui::ViewportWidget w;
-    w.resize(800, 600);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(showViewport(w, {800, 600}));
     w.showSnapshot(f.snap);
     // Orbit round to look at the cut end (x = 0) obliquely from +x.
     ui::MicroscopeView v;
@@ -187,7 +155,7 @@ void TstViewportWidget::cutEndShowsWallThickness()
     const QImage img = captureFrame(w);
     save(img, QStringLiteral("viewport_cut_end.png"));
 
-    const simcore::VesselDef& def = f.scene.def.vessels.front().vessel;
+    const simcore::VesselDef& def = f.vessel();
     const double end = def.origin.x() + def.length_mm;
     const double midWall = def.outerRadius_mm - 0.5 * def.wallThickness_mm;
     // The cut face half-way through the wall, on its upper rim and on its sides.

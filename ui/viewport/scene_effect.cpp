@@ -1,83 +1,76 @@
 #include "scene_effect.h"
 
-#include <Qt3DRender/QAbstractTexture>
 #include <Qt3DRender/QColorMask>
 #include <Qt3DRender/QDepthTest>
 #include <Qt3DRender/QFilterKey>
 #include <Qt3DRender/QGraphicsApiFilter>
 #include <Qt3DRender/QMaterial>
 #include <Qt3DRender/QParameter>
-#include <Qt3DRender/QPolygonOffset>
 #include <Qt3DRender/QRenderPass>
 #include <Qt3DRender/QShaderProgram>
 #include <Qt3DRender/QTechnique>
+
+#include <algorithm>
+#include <cmath>
 
 namespace ui::viewport {
 
 namespace {
 
-const char* const kVertex = R"(#version 330 core
+// Light terms (fractions of the diffuse colour); shade() repeats them on the CPU.
+// The microscope's coaxial illumination lights what the eye sees (the cut face, the
+// lumen); the oblique lamp gives the shadows that cue depth.
+const char* const kShadingVertex = R"(#version 330 core
 in vec3 vertexPosition;
 in vec3 vertexNormal;
 uniform mat4 modelMatrix;
 uniform mat3 modelNormalMatrix;
 uniform mat4 modelViewProjection;
-uniform mat4 lightViewProjection;
-out vec3 worldPosition;
-out vec3 worldNormal;
-out vec4 shadowCoord;
+uniform vec3 eyePosition;
+uniform vec3 lightDirection;
+uniform vec3 kd;
+uniform float lampVisibility;
+out vec3 colour;
 void main()
 {
-    vec4 world = modelMatrix * vec4(vertexPosition, 1.0);
-    worldPosition = world.xyz;
-    worldNormal = modelNormalMatrix * vertexNormal;
-    vec4 l = lightViewProjection * world;
-    shadowCoord = vec4(0.5 * (l.xyz + l.w), l.w);
+    vec3 world = (modelMatrix * vec4(vertexPosition, 1.0)).xyz;
+    vec3 n = normalize(modelNormalMatrix * vertexNormal);
+    vec3 v = normalize(eyePosition - world);
+    float coaxial = dot(n, v);
+    if (coaxial < 0.0) { n = -n; coaxial = -coaxial; }  // two-sided: the lumen is seen from inside
+    float diffuse = max(dot(n, lightDirection), 0.0) * lampVisibility;
+    float specular = pow(max(dot(n, normalize(lightDirection + v)), 0.0), 40.0) * 0.12 * lampVisibility;
+    colour = clamp(kd * (0.18 + 0.55 * diffuse + 0.35 * coaxial) + vec3(specular), 0.0, 1.0);
     gl_Position = modelViewProjection * vec4(vertexPosition, 1.0);
 }
 )";
 
-const char* const kFragment = R"(#version 330 core
-in vec3 worldPosition;
-in vec3 worldNormal;
-in vec4 shadowCoord;
-uniform vec3 kd;
-uniform vec3 lightDirection;
-uniform vec3 eyePosition;
-uniform sampler2DShadow shadowMap;
+const char* const kShadingFragment = R"(#version 330 core
+in vec3 colour;
 out vec4 fragColor;
+void main() { fragColor = vec4(colour, 1.0); }
+)";
+
+// Flattens the object along the light onto z = shadowPlaneZ.
+const char* const kPlanarShadowVertex = R"(#version 330 core
+in vec3 vertexPosition;
+uniform mat4 modelMatrix;
+uniform mat4 viewProjectionMatrix;
+uniform vec3 lightDirection;
+uniform float shadowPlaneZ;
 void main()
 {
-    vec3 n = normalize(worldNormal);
-    vec3 v = normalize(eyePosition - worldPosition);
-    if (dot(n, v) < 0.0) n = -n;  // two-sided: the lumen is seen from inside
-    vec3 s = shadowCoord.xyz / shadowCoord.w;
-    float lit = 1.0;
-    if (all(greaterThan(s, vec3(0.0))) && all(lessThan(s, vec3(1.0)))) {
-        s.z -= 0.0015;  // depth bias against self-shadowing acne
-        lit = texture(shadowMap, s);
-    }
-    lit = mix(0.45, 1.0, lit);  // shadows darken, they do not black out (ambient light)
-    float diffuse = max(dot(n, lightDirection), 0.0);
-    vec3 h = normalize(lightDirection + v);
-    float specular = pow(max(dot(n, h), 0.0), 40.0) * 0.12;
-    // The microscope's coaxial illumination lights what the eye sees (the cut face,
-    // the lumen); the oblique lamp gives the shadows that cue depth.
-    float coaxial = max(dot(n, v), 0.0);
-    vec3 c = kd * (0.18 + 0.55 * diffuse * lit + 0.35 * coaxial) + vec3(specular * lit);
-    fragColor = vec4(clamp(c, 0.0, 1.0), 1.0);
+    vec3 w = (modelMatrix * vec4(vertexPosition, 1.0)).xyz;
+    float t = max(w.z - shadowPlaneZ, 0.0) / max(lightDirection.z, 1e-3);
+    vec3 p = vec3(w.xy - lightDirection.xy * t, shadowPlaneZ);
+    gl_Position = viewProjectionMatrix * vec4(p, 1.0);
 }
 )";
 
-const char* const kDepthVertex = R"(#version 330 core
-in vec3 vertexPosition;
-uniform mat4 modelMatrix;
-uniform mat4 lightViewProjection;
-void main() { gl_Position = lightViewProjection * modelMatrix * vec4(vertexPosition, 1.0); }
-)";
-
-const char* const kDepthFragment = R"(#version 330 core
-void main() {}
+const char* const kPlanarShadowFragment = R"(#version 330 core
+uniform vec3 shadowColour;
+out vec4 fragColor;
+void main() { fragColor = vec4(shadowColour, 1.0); }
 )";
 
 Qt3DRender::QRenderPass* makePass(const QString& name, Qt3DRender::QShaderProgram* program, Qt3DCore::QNode* parent)
@@ -94,10 +87,21 @@ Qt3DRender::QRenderPass* makePass(const QString& name, Qt3DRender::QShaderProgra
     return pass;
 }
 
+void addMask(Qt3DRender::QRenderPass* pass, bool red, bool greenBlue)
+{
+    auto* mask = new Qt3DRender::QColorMask(pass);
+    mask->setRedMasked(red);
+    mask->setGreenMasked(greenBlue);
+    mask->setBlueMasked(greenBlue);
+    mask->setAlphaMasked(true);
+    pass->addRenderState(mask);
+}
+
+QVector3D rgb(const QColor& c) { return {float(c.redF()), float(c.greenF()), float(c.blueF())}; }
+
 }  // namespace
 
-SceneEffect::SceneEffect(Qt3DRender::QAbstractTexture* shadowMap, bool castsShadows, Qt3DCore::QNode* parent)
-    : Qt3DRender::QEffect(parent)
+SceneEffect::SceneEffect(Qt3DCore::QNode* parent) : Qt3DRender::QEffect(parent)
 {
     auto* technique = new Qt3DRender::QTechnique(this);
     technique->graphicsApiFilter()->setApi(Qt3DRender::QGraphicsApiFilter::OpenGL);
@@ -110,53 +114,66 @@ SceneEffect::SceneEffect(Qt3DRender::QAbstractTexture* shadowMap, bool castsShad
     technique->addFilterKey(forward);
 
     auto* shading = new Qt3DRender::QShaderProgram(this);
-    shading->setVertexShaderCode(kVertex);
-    shading->setFragmentShaderCode(kFragment);
-    auto* depthOnly = new Qt3DRender::QShaderProgram(this);
-    depthOnly->setVertexShaderCode(kDepthVertex);
-    depthOnly->setFragmentShaderCode(kDepthFragment);
+    shading->setVertexShaderCode(kShadingVertex);
+    shading->setFragmentShaderCode(kShadingFragment);
+    auto* planar = new Qt3DRender::QShaderProgram(this);
+    planar->setVertexShaderCode(kPlanarShadowVertex);
+    planar->setFragmentShaderCode(kPlanarShadowFragment);
 
-    if (castsShadows) {
-        Qt3DRender::QRenderPass* shadow = makePass(QStringLiteral("shadow"), depthOnly, technique);
-        auto* offset = new Qt3DRender::QPolygonOffset(shadow);
-        offset->setScaleFactor(2.f);
-        offset->setDepthSteps(4.f);
-        shadow->addRenderState(offset);
-        technique->addRenderPass(shadow);
-    }
-    technique->addRenderPass(makePass(QStringLiteral("colour"), shading, technique));
-    for (bool left : {true, false}) {
-        Qt3DRender::QRenderPass* eye = makePass(left ? QStringLiteral("left") : QStringLiteral("right"), shading, technique);
-        auto* mask = new Qt3DRender::QColorMask(eye);
-        mask->setRedMasked(left);
-        mask->setGreenMasked(!left);
-        mask->setBlueMasked(!left);
-        mask->setAlphaMasked(true);
-        eye->addRenderState(mask);
-        technique->addRenderPass(eye);
+    struct Eye {
+        const char* name;
+        bool red, greenBlue;
+    };
+    for (const Eye& e : {Eye{"colour", true, true}, Eye{"left", true, false}, Eye{"right", false, true}}) {
+        for (Qt3DRender::QShaderProgram* program : {shading, planar}) {
+            Qt3DRender::QRenderPass* pass = makePass(QString::fromLatin1(e.name), program, technique);
+            if (!(e.red && e.greenBlue)) addMask(pass, e.red, e.greenBlue);
+            technique->addRenderPass(pass);
+        }
     }
     addTechnique(technique);
 
     lightDir_ = new Qt3DRender::QParameter(QStringLiteral("lightDirection"), QVector3D(0, 0, 1), this);
-    lightViewProjection_ = new Qt3DRender::QParameter(QStringLiteral("lightViewProjection"), QMatrix4x4(), this);
+    shadowZ_ = new Qt3DRender::QParameter(QStringLiteral("shadowPlaneZ"), -1.0f, this);
+    shadowColour_ = new Qt3DRender::QParameter(QStringLiteral("shadowColour"), QVector3D(0, 0, 0), this);
     addParameter(lightDir_);
-    addParameter(lightViewProjection_);
-    addParameter(new Qt3DRender::QParameter(QStringLiteral("shadowMap"), shadowMap, this));
+    addParameter(shadowZ_);
+    addParameter(shadowColour_);
 }
 
-void SceneEffect::setLight(const QVector3D& directionTowardsLight, const QMatrix4x4& lightViewProjection)
+void SceneEffect::setLight(const QVector3D& towardsLight) { lightDir_->setValue(towardsLight.normalized()); }
+
+void SceneEffect::setShadowPlane(float z_mm, const QColor& shadowColour)
 {
-    lightDir_->setValue(directionTowardsLight.normalized());
-    lightViewProjection_->setValue(lightViewProjection);
+    shadowZ_->setValue(z_mm);
+    shadowColour_->setValue(rgb(shadowColour));
 }
 
-Qt3DRender::QMaterial* SceneEffect::createMaterial(const QColor& diffuse, Qt3DCore::QNode* parent)
+Qt3DRender::QMaterial* SceneEffect::createMaterial(const QColor& diffuse, float lampVisibility, Qt3DCore::QNode* parent)
 {
     auto* m = new Qt3DRender::QMaterial(parent);
     m->setEffect(this);
-    m->addParameter(new Qt3DRender::QParameter(
-        QStringLiteral("kd"), QVector3D(float(diffuse.redF()), float(diffuse.greenF()), float(diffuse.blueF())), m));
+    m->addParameter(new Qt3DRender::QParameter(QStringLiteral("kd"), rgb(diffuse), m));
+    m->addParameter(new Qt3DRender::QParameter(QStringLiteral("lampVisibility"), lampVisibility, m));
     return m;
+}
+
+QColor SceneEffect::shade(const QColor& diffuse, const QVector3D& normal, const QVector3D& towardsEye,
+                          const QVector3D& towardsLight, float lampVisibility)
+{
+    QVector3D n = normal.normalized();
+    const QVector3D v = towardsEye.normalized(), l = towardsLight.normalized();
+    float coaxial = QVector3D::dotProduct(n, v);
+    if (coaxial < 0.f) {
+        n = -n;
+        coaxial = -coaxial;
+    }
+    const float lamp = std::max(QVector3D::dotProduct(n, l), 0.f) * lampVisibility;
+    const float specular =
+        std::pow(std::max(QVector3D::dotProduct(n, (l + v).normalized()), 0.f), 40.f) * 0.12f * lampVisibility;
+    const QVector3D c = rgb(diffuse) * (0.18f + 0.55f * lamp + 0.35f * coaxial) + QVector3D(specular, specular, specular);
+    auto channel = [](float x) { return std::clamp(x, 0.f, 1.f); };
+    return QColor::fromRgbF(channel(c.x()), channel(c.y()), channel(c.z()));
 }
 
 }  // namespace ui::viewport

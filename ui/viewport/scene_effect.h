@@ -1,37 +1,57 @@
 #pragma once
-// The one shading effect every drawn surface uses (Qt3D OpenGL renderer, GLSL 3.30):
-// Blinn-Phong with two-sided lighting and a shadow map lookup. It has four render
-// passes told apart by the filter key "pass": "shadow" (depth only, from the
-// light), "colour" (all channels), "left" (red only) and "right" (green and blue
-// only). The frame graph picks passes per eye with QRenderPassFilter: colour masks
-// live on the passes because a QColorMask in a frame-graph state set is ignored by
-// 6.4's RHI renderer (../shared/DESIGN.md), and so it works in either renderer.
+// The one shading effect every drawn surface uses (Qt3D OpenGL renderer, GLSL 3.30),
+// built to be cheap in a software rasteriser (Mesa llvmpipe), where the frame is
+// bound by per-pixel work:
+// - lighting is evaluated per vertex (ambient, oblique lamp, coaxial microscope
+//   light, a small specular; two-sided) and the fragment shader only writes the
+//   interpolated colour;
+// - shadows are planar: every object is drawn a second time flattened along the
+//   light onto the mat's plane, in the mat's shadowed colour. No shadow map, no
+//   extra render pass per frame; the mat itself is the clear colour (a flat,
+//   uniformly lit plane seen by a near-orthographic microscope has one colour).
+//
+// Render passes are told apart by the filter key "pass": "colour" (all channels),
+// "left" (red only), "right" (green and blue only). Each value has two passes, the
+// shading and the planar shadow, so one QRenderPassFilter per eye draws both. The
+// colour masks sit on the passes because a QColorMask in a frame-graph state set is
+// ignored by 6.4's RHI renderer (../shared/DESIGN.md).
 #include <Qt3DRender/QEffect>
 
 #include <QColor>
-#include <QMatrix4x4>
 #include <QVector3D>
 
 namespace Qt3DRender {
 class QMaterial;
 class QParameter;
-class QAbstractTexture;
 }  // namespace Qt3DRender
 
 namespace ui::viewport {
 
 class SceneEffect : public Qt3DRender::QEffect {
 public:
-    // castsShadows = false leaves out the shadow pass: for the mat, which only receives.
-    SceneEffect(Qt3DRender::QAbstractTexture* shadowMap, bool castsShadows, Qt3DCore::QNode* parent);
+    explicit SceneEffect(Qt3DCore::QNode* parent);
 
-    void setLight(const QVector3D& directionTowardsLight, const QMatrix4x4& lightViewProjection);
-    // A material of this effect with its own diffuse colour.
-    Qt3DRender::QMaterial* createMaterial(const QColor& diffuse, Qt3DCore::QNode* parent);
+    // Unit vector towards the lamp.
+    void setLight(const QVector3D& towardsLight);
+    // The plane (z, mm) shadows fall on and the colour they have there.
+    void setShadowPlane(float z_mm, const QColor& shadowColour);
+    // A material of this effect with its own diffuse colour. lampVisibility is the
+    // share of the oblique lamp the surface gets: 1, or 0 for the lumen, which lies
+    // inside the tube where the lamp cannot reach (there is no self-shadowing; the
+    // coaxial light still enters).
+    Qt3DRender::QMaterial* createMaterial(const QColor& diffuse, float lampVisibility, Qt3DCore::QNode* parent);
+
+    // The vertex shader's lighting on the CPU (for the mat's clear colour and its
+    // shadow). lampVisibility: 1 lit, kShadowLamp in shadow.
+    static QColor shade(const QColor& diffuse, const QVector3D& normal, const QVector3D& towardsEye,
+                        const QVector3D& towardsLight, float lampVisibility);
+    // What is left of the lamp's light in a shadow (the rest is ambient and coaxial).
+    static constexpr float kShadowLamp = 0.3f;
 
 private:
     Qt3DRender::QParameter* lightDir_;
-    Qt3DRender::QParameter* lightViewProjection_;
+    Qt3DRender::QParameter* shadowZ_;
+    Qt3DRender::QParameter* shadowColour_;
 };
 
 }  // namespace ui::viewport

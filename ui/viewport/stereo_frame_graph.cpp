@@ -4,16 +4,10 @@
 #include <Qt3DRender/QCameraSelector>
 #include <Qt3DRender/QClearBuffers>
 #include <Qt3DRender/QFilterKey>
-#include <Qt3DRender/QLayer>
-#include <Qt3DRender/QLayerFilter>
 #include <Qt3DRender/QRenderCapture>
 #include <Qt3DRender/QRenderPassFilter>
 #include <Qt3DRender/QRenderSurfaceSelector>
-#include <Qt3DRender/QRenderTarget>
-#include <Qt3DRender/QRenderTargetOutput>
-#include <Qt3DRender/QRenderTargetSelector>
 #include <Qt3DRender/QTechniqueFilter>
-#include <Qt3DRender/QTexture>
 #include <Qt3DRender/QViewport>
 
 namespace ui::viewport {
@@ -49,8 +43,7 @@ void eyeBranch(Qt3DRender::QFrameGraphNode* parent, const QRectF& rect, Qt3DRend
 
 }  // namespace
 
-StereoFrameGraph::StereoFrameGraph(QObject* surface, const EyeCameras& cameras, const QColor& clearColour,
-                                   Qt3DCore::QNode* sceneRoot)
+StereoFrameGraph::StereoFrameGraph(QObject* surface, const EyeCameras& cameras, const QColor& clearColour)
     : cameras_(cameras)
 {
     auto* surfaceSel = new Qt3DRender::QRenderSurfaceSelector();
@@ -63,47 +56,20 @@ StereoFrameGraph::StereoFrameGraph(QObject* surface, const EyeCameras& cameras, 
     forward->setValue(QStringLiteral("forward"));
     techniques->addMatch(forward);
 
-    // 1. Shadow map: depth from the light into a comparison texture.
-    shadowMap_ = new Qt3DRender::QTexture2D(sceneRoot);
-    shadowMap_->setSize(kShadowMapSize, kShadowMapSize);
-    shadowMap_->setFormat(Qt3DRender::QAbstractTexture::D24);
-    shadowMap_->setGenerateMipMaps(false);
-    shadowMap_->setMagnificationFilter(Qt3DRender::QAbstractTexture::Linear);
-    shadowMap_->setMinificationFilter(Qt3DRender::QAbstractTexture::Linear);
-    shadowMap_->wrapMode()->setX(Qt3DRender::QTextureWrapMode::ClampToEdge);
-    shadowMap_->wrapMode()->setY(Qt3DRender::QTextureWrapMode::ClampToEdge);
-    shadowMap_->setComparisonFunction(Qt3DRender::QAbstractTexture::CompareLessEqual);
-    shadowMap_->setComparisonMode(Qt3DRender::QAbstractTexture::CompareRefToTexture);
-    auto* target = new Qt3DRender::QRenderTarget(sceneRoot);
-    auto* depthOut = new Qt3DRender::QRenderTargetOutput(target);
-    depthOut->setAttachmentPoint(Qt3DRender::QRenderTargetOutput::Depth);
-    depthOut->setTexture(shadowMap_);
-    target->addOutput(depthOut);
-
-    auto* shadowSel = new Qt3DRender::QRenderTargetSelector(techniques);
-    shadowSel->setTarget(target);
-    auto* shadowVp = new Qt3DRender::QViewport(shadowSel);
-    shadowVp->setNormalizedRect(QRectF(0, 0, 1, 1));
-    auto* shadowClear = new Qt3DRender::QClearBuffers(shadowVp);
-    shadowClear->setBuffers(Qt3DRender::QClearBuffers::DepthBuffer);
-    auto* lightSel = new Qt3DRender::QCameraSelector(shadowClear);
-    lightSel->setCamera(cameras.light);
-    passFilter(QStringLiteral("shadow"), lightSel);
-
-    // 2. One clear of the window for all eyes.
+    // 1. One clear of the window for all eyes.
     auto* clearVp = new Qt3DRender::QViewport(techniques);
     clearVp->setNormalizedRect(QRectF(0, 0, 1, 1));
-    auto* clear = new Qt3DRender::QClearBuffers(clearVp);
-    clear->setBuffers(Qt3DRender::QClearBuffers::ColorDepthBuffer);
-    clear->setClearColor(clearColour);
-    auto* clearCam = new Qt3DRender::QCameraSelector(clear);
+    clear_ = new Qt3DRender::QClearBuffers(clearVp);
+    clear_->setBuffers(Qt3DRender::QClearBuffers::ColorDepthBuffer);
+    clear_->setClearColor(clearColour);
+    auto* clearCam = new Qt3DRender::QCameraSelector(clear_);
     clearCam->setCamera(cameras.centre);
     passFilter(QStringLiteral("none"), clearCam);
 
-    // 3. Eye branches (replaced by setMode).
+    // 2. Eye branches (replaced by setMode).
     eyesSlot_ = new Qt3DRender::QFrameGraphNode(techniques);
 
-    // 4. The capture, after everything, on a branch that draws nothing.
+    // 3. The capture, after everything, on a branch that draws nothing.
     capture_ = new Qt3DRender::QRenderCapture(techniques);
     auto* captureVp = new Qt3DRender::QViewport(capture_);
     captureVp->setNormalizedRect(QRectF(0, 0, 1, 1));
@@ -112,6 +78,11 @@ StereoFrameGraph::StereoFrameGraph(QObject* surface, const EyeCameras& cameras, 
     passFilter(QStringLiteral("none"), captureCam);
 
     setMode(StereoMode::Mono);
+}
+
+void StereoFrameGraph::setClearColour(const QColor& c)
+{
+    if (clear_->clearColor() != c) clear_->setClearColor(c);
 }
 
 void StereoFrameGraph::setMode(StereoMode mode)

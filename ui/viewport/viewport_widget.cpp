@@ -16,12 +16,12 @@
 #include <Qt3DRender/QMaterial>
 #include <Qt3DRender/QRenderCapture>
 #include <Qt3DRender/QRenderSettings>
-#include <Qt3DRender/QTexture>
 
 #include <QElapsedTimer>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QSurfaceFormat>
 #include <QQuaternion>
 #include <QVBoxLayout>
 #include <QWheelEvent>
@@ -38,7 +38,6 @@ namespace {
 
 constexpr int kThreadSides = 6;
 constexpr int kNeedleSegments = 24;
-constexpr float kBackgroundHalfSize_mm = 150.f;
 constexpr float kBackgroundDepth_mm = 1.0f;  // below the lowest vessel point
 const QVector3D kTowardsLight = QVector3D(-0.3f, -0.4f, 1.f).normalized();
 
@@ -99,13 +98,12 @@ struct ViewportWidget::Impl {
     viewport::EyeCameras cameras;
     std::unique_ptr<viewport::StereoFrameGraph> graph;
     viewport::SceneEffect* effect = nullptr;
-    viewport::SceneEffect* matEffect = nullptr;  // receives shadows, casts none
-    std::map<QRgb, Qt3DRender::QMaterial*> materials;
+    std::map<std::pair<QRgb, bool>, Qt3DRender::QMaterial*> materials;  // colour, lit by the lamp
     std::map<std::string, DrawnObject> objects;
     std::map<std::string, DrawnThread> threads;
     std::map<std::string, std::unique_ptr<DrawnInstrument>> instruments;
-    std::unique_ptr<SurfaceMesh> background;
-    Qt3DCore::QTransform* backgroundTransform = nullptr;
+    // The mat: not geometry but the clear colour, with planar shadows on its plane.
+    float matZ = 0.f;
     Eigen::AlignedBox3d bounds;  // of the vessels: what the default view frames
     MicroscopeCamera camera;
     std::optional<MicroscopeView> defaultView;
@@ -119,10 +117,10 @@ struct ViewportWidget::Impl {
     QPoint lastMouse;
     Qt::MouseButtons dragButtons;
 
-    Qt3DRender::QMaterial* material(const QColor& c)
+    Qt3DRender::QMaterial* material(const QColor& c, bool lampLit = true)
     {
-        auto& m = materials[c.rgb()];
-        if (!m) m = effect->createMaterial(c, root);
+        auto& m = materials[{c.rgb(), lampLit}];
+        if (!m) m = effect->createMaterial(c, lampLit ? 1.f : 0.f, root);
         return m;
     }
 
@@ -152,27 +150,27 @@ ViewportWidget::ViewportWidget(QWidget* parent) : QWidget(parent), d(std::make_u
     // The shading effect is GLSL 3.30 for Qt3D's OpenGL renderer (see scene_effect.h).
     qputenv("QT3D_RENDERER", "opengl");
     d->window = new Qt3DExtras::Qt3DWindow(nullptr, Qt3DRender::API::OpenGL);
+    {
+        // Qt3DWindow asks for 4x multisampling; a software rasteriser pays for every
+        // sample of every clear, depth test and resolve.
+        QSurfaceFormat f = d->window->requestedFormat();
+        f.setSamples(qEnvironmentVariableIntValue("MICROSIM_VIEWPORT_SAMPLES"));
+        d->window->setFormat(f);
+    }
     // The display draws as fast as the screen allows, never waiting on the simulation.
     d->window->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::Always);
 
     d->root = new Qt3DCore::QEntity();
-    for (Qt3DRender::QCamera** cam : {&d->cameras.centre, &d->cameras.left, &d->cameras.right, &d->cameras.light})
+    for (Qt3DRender::QCamera** cam : {&d->cameras.centre, &d->cameras.left, &d->cameras.right})
         *cam = new Qt3DRender::QCamera(d->root);
-    d->graph = std::make_unique<viewport::StereoFrameGraph>(d->window, d->cameras, backgroundColour(), d->root);
-    d->effect = new viewport::SceneEffect(d->graph->shadowMap(), true, d->root);
-    d->matEffect = new viewport::SceneEffect(d->graph->shadowMap(), false, d->root);
+    d->graph = std::make_unique<viewport::StereoFrameGraph>(d->window, d->cameras, backgroundColour());
+    d->effect = new viewport::SceneEffect(d->root);
     d->window->setActiveFrameGraph(d->graph->root());
 
     auto* frame = new Qt3DLogic::QFrameAction(d->root);
     d->root->addComponent(frame);
     connect(frame, &Qt3DLogic::QFrameAction::triggered, this, [this](float) { onFrame(); });
 
-    d->background = std::make_unique<SurfaceMesh>(d->root, d->matEffect->createMaterial(backgroundColour(), d->root));
-    d->background->setTopology({0, 1, 2, 0, 2, 3});
-    const float s = kBackgroundHalfSize_mm;
-    d->background->setPositions({-s, -s, 0, s, -s, 0, s, s, 0, -s, s, 0});
-    d->backgroundTransform = new Qt3DCore::QTransform(d->background->entity());
-    d->background->entity()->addComponent(d->backgroundTransform);
     d->window->setRootEntity(d->root);
 
     d->container = QWidget::createWindowContainer(d->window, this);
@@ -195,7 +193,6 @@ ViewportWidget::~ViewportWidget()
     d->instruments.clear();
     d->threads.clear();
     d->objects.clear();
-    d->background.reset();
 }
 
 QColor ViewportWidget::colourFor(simcore::SurfaceTag tag)
@@ -215,7 +212,7 @@ QColor ViewportWidget::backgroundColour() { return QColor(38, 92, 102); }
 QColor ViewportWidget::threadColour() { return QColor(25, 30, 60); }
 
 QVector3D ViewportWidget::towardsLight() { return kTowardsLight; }
-double ViewportWidget::backgroundZ() const { return double(d->backgroundTransform->translation().z()); }
+double ViewportWidget::backgroundZ() const { return double(d->matZ); }
 
 void ViewportWidget::showSnapshot(const simcore::RenderSnapshot& snapshot)
 {
@@ -227,7 +224,7 @@ void ViewportWidget::showSnapshot(const simcore::RenderSnapshot& snapshot)
             drawn.colour != o.colour) {
             drawn.surfaces.clear();
             for (const simcore::RenderSurface& s : o.surfaces) {
-                auto mesh = std::make_unique<SurfaceMesh>(d->root, d->material(d->surfaceColour(s.tag, o.colour)));
+                auto mesh = std::make_unique<SurfaceMesh>(d->root, d->material(d->surfaceColour(s.tag, o.colour), s.tag != simcore::SurfaceTag::Lumen));
                 mesh->setTopology(s.indices);
                 drawn.surfaces.push_back(std::move(mesh));
             }
@@ -330,7 +327,7 @@ void ViewportWidget::showSnapshot(const simcore::RenderSnapshot& snapshot)
     if (&snapshot != &d->shown) d->shown = snapshot;
     if (snapshot.id != d->lastCountedId || firstContent) d->pendingFresh = true;
     if (firstContent && !d->bounds.isEmpty()) {
-        d->backgroundTransform->setTranslation(QVector3D(0, 0, float(lowest) - kBackgroundDepth_mm));
+        d->matZ = float(lowest) - kBackgroundDepth_mm;
         resetView();
     }
 }
@@ -437,20 +434,13 @@ void ViewportWidget::updateCameras()
         cam->setUpVector(mc.up());
         cam->lens()->setProjectionMatrix(mc.projectionMatrix(eye, d->aspect(eye)));
     }
-    // The light: orthographic over the working field, from the lamp's direction.
-    const QVector3D centre = d->bounds.isEmpty() ? QVector3D()
-                                                 : QVector3D(float(d->bounds.center().x()), float(d->bounds.center().y()),
-                                                             float(d->bounds.center().z()));
-    QMatrix4x4 lightView, lightProj;
-    const QVector3D lightPos = centre + kTowardsLight * 150.f;
-    lightView.lookAt(lightPos, centre, QVector3D(0, 1, 0));
-    lightProj.ortho(-25.f, 25.f, -25.f, 25.f, 50.f, 300.f);
-    d->cameras.light->setPosition(lightPos);
-    d->cameras.light->setViewCenter(centre);
-    d->cameras.light->setUpVector(QVector3D(0, 1, 0));
-    d->cameras.light->lens()->setProjectionMatrix(lightProj);
-    d->effect->setLight(kTowardsLight, lightProj * lightView);
-    d->matEffect->setLight(kTowardsLight, lightProj * lightView);
+    // The mat is a flat plane under a directional lamp, seen along the microscope's
+    // axis: one colour, the clear colour; its shadows are the casters flattened onto it.
+    d->effect->setLight(kTowardsLight);
+    const QVector3D up(0, 0, 1), towardsEye = -mc.forward();
+    d->graph->setClearColour(viewport::SceneEffect::shade(backgroundColour(), up, towardsEye, kTowardsLight, 1.f));
+    d->effect->setShadowPlane(d->matZ, viewport::SceneEffect::shade(backgroundColour(), up, towardsEye, kTowardsLight,
+                                                                    viewport::SceneEffect::kShadowLamp));
     d->input->setViewAxes(mc.right(), mc.up(), mc.forward());
     emit viewChanged();
 }
