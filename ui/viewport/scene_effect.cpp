@@ -1,6 +1,7 @@
 #include "scene_effect.h"
 
 #include <Qt3DRender/QColorMask>
+#include <Qt3DRender/QCullFace>
 #include <Qt3DRender/QDepthTest>
 #include <Qt3DRender/QFilterKey>
 #include <Qt3DRender/QGraphicsApiFilter>
@@ -101,7 +102,7 @@ QVector3D rgb(const QColor& c) { return {float(c.redF()), float(c.greenF()), flo
 
 }  // namespace
 
-SceneEffect::SceneEffect(Qt3DCore::QNode* parent) : Qt3DRender::QEffect(parent)
+SceneEffect::SceneEffect(Shadow shadow, Qt3DCore::QNode* parent) : Qt3DRender::QEffect(parent)
 {
     auto* technique = new Qt3DRender::QTechnique(this);
     technique->graphicsApiFilter()->setApi(Qt3DRender::QGraphicsApiFilter::OpenGL);
@@ -126,8 +127,16 @@ SceneEffect::SceneEffect(Qt3DCore::QNode* parent) : Qt3DRender::QEffect(parent)
     };
     for (const Eye& e : {Eye{"colour", true, true}, Eye{"left", true, false}, Eye{"right", false, true}}) {
         for (Qt3DRender::QShaderProgram* program : {shading, planar}) {
+            if (program == planar && shadow == Shadow::None) continue;
             Qt3DRender::QRenderPass* pass = makePass(QString::fromLatin1(e.name), program, technique);
             if (!(e.red && e.greenBlue)) addMask(pass, e.red, e.greenBlue);
+            if (program == planar && shadow == Shadow::ClosedSurface) {
+                // A closed, consistently wound surface covers its shadow once with
+                // each winding: one of them is enough, whichever way it faces.
+                auto* cull = new Qt3DRender::QCullFace(pass);
+                cull->setMode(Qt3DRender::QCullFace::Back);
+                pass->addRenderState(cull);
+            }
             technique->addRenderPass(pass);
         }
     }

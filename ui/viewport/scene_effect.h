@@ -29,7 +29,12 @@ namespace ui::viewport {
 
 class SceneEffect : public Qt3DRender::QEffect {
 public:
-    explicit SceneEffect(Qt3DCore::QNode* parent);
+    // How an object of this effect casts its planar shadow. Every shadow fragment
+    // costs (llvmpipe spends about as long on the shadows as on the shading), so
+    // surfaces inside another's shadow (lumen, cut and clamped ends inside the outer
+    // wall's) cast none, and closed surfaces draw only one winding of it.
+    enum class Shadow { None, OpenSurface, ClosedSurface };
+    SceneEffect(Shadow shadow, Qt3DCore::QNode* parent);
 
     // Unit vector towards the lamp.
     void setLight(const QVector3D& towardsLight);

@@ -28,6 +28,7 @@
 
 #include <cmath>
 #include <map>
+#include <tuple>
 #include <memory>
 
 namespace ui {
@@ -97,8 +98,11 @@ struct ViewportWidget::Impl {
     Qt3DCore::QEntity* root = nullptr;
     viewport::EyeCameras cameras;
     std::unique_ptr<viewport::StereoFrameGraph> graph;
-    viewport::SceneEffect* effect = nullptr;
-    std::map<std::pair<QRgb, bool>, Qt3DRender::QMaterial*> materials;  // colour, lit by the lamp
+    // Lighting is the same in all three; they differ in the planar shadow they cast.
+    viewport::SceneEffect* effect = nullptr;       // instruments, needle, thread: closed or thin
+    viewport::SceneEffect* openEffect = nullptr;   // the outer wall: an open tube
+    viewport::SceneEffect* innerEffect = nullptr;  // lumen, cut and clamped ends: inside the wall's shadow
+    std::map<std::tuple<viewport::SceneEffect*, QRgb, bool>, Qt3DRender::QMaterial*> materials;
     std::map<std::string, DrawnObject> objects;
     std::map<std::string, DrawnThread> threads;
     std::map<std::string, std::unique_ptr<DrawnInstrument>> instruments;
@@ -117,11 +121,17 @@ struct ViewportWidget::Impl {
     QPoint lastMouse;
     Qt::MouseButtons dragButtons;
 
-    Qt3DRender::QMaterial* material(const QColor& c, bool lampLit = true)
+    Qt3DRender::QMaterial* material(const QColor& c) { return material(effect, c, true); }
+    Qt3DRender::QMaterial* material(viewport::SceneEffect* e, const QColor& c, bool lampLit)
     {
-        auto& m = materials[{c.rgb(), lampLit}];
-        if (!m) m = effect->createMaterial(c, lampLit ? 1.f : 0.f, root);
+        auto& m = materials[{e, c.rgb(), lampLit}];
+        if (!m) m = e->createMaterial(c, lampLit ? 1.f : 0.f, root);
         return m;
+    }
+    Qt3DRender::QMaterial* vesselMaterial(simcore::SurfaceTag tag, const std::optional<simcore::RenderColour>& colour)
+    {
+        const bool outer = tag == simcore::SurfaceTag::Outer;
+        return material(outer ? openEffect : innerEffect, surfaceColour(tag, colour), tag != simcore::SurfaceTag::Lumen);
     }
 
     QColor surfaceColour(simcore::SurfaceTag tag, const std::optional<simcore::RenderColour>& override) const
@@ -164,7 +174,9 @@ ViewportWidget::ViewportWidget(QWidget* parent) : QWidget(parent), d(std::make_u
     for (Qt3DRender::QCamera** cam : {&d->cameras.centre, &d->cameras.left, &d->cameras.right})
         *cam = new Qt3DRender::QCamera(d->root);
     d->graph = std::make_unique<viewport::StereoFrameGraph>(d->window, d->cameras, backgroundColour());
-    d->effect = new viewport::SceneEffect(d->root);
+    d->effect = new viewport::SceneEffect(viewport::SceneEffect::Shadow::ClosedSurface, d->root);
+    d->openEffect = new viewport::SceneEffect(viewport::SceneEffect::Shadow::OpenSurface, d->root);
+    d->innerEffect = new viewport::SceneEffect(viewport::SceneEffect::Shadow::None, d->root);
     d->window->setActiveFrameGraph(d->graph->root());
 
     auto* frame = new Qt3DLogic::QFrameAction(d->root);
@@ -224,7 +236,7 @@ void ViewportWidget::showSnapshot(const simcore::RenderSnapshot& snapshot)
             drawn.colour != o.colour) {
             drawn.surfaces.clear();
             for (const simcore::RenderSurface& s : o.surfaces) {
-                auto mesh = std::make_unique<SurfaceMesh>(d->root, d->material(d->surfaceColour(s.tag, o.colour), s.tag != simcore::SurfaceTag::Lumen));
+                auto mesh = std::make_unique<SurfaceMesh>(d->root, d->vesselMaterial(s.tag, o.colour));
                 mesh->setTopology(s.indices);
                 drawn.surfaces.push_back(std::move(mesh));
             }
@@ -436,11 +448,14 @@ void ViewportWidget::updateCameras()
     }
     // The mat is a flat plane under a directional lamp, seen along the microscope's
     // axis: one colour, the clear colour; its shadows are the casters flattened onto it.
-    d->effect->setLight(kTowardsLight);
     const QVector3D up(0, 0, 1), towardsEye = -mc.forward();
     d->graph->setClearColour(viewport::SceneEffect::shade(backgroundColour(), up, towardsEye, kTowardsLight, 1.f));
-    d->effect->setShadowPlane(d->matZ, viewport::SceneEffect::shade(backgroundColour(), up, towardsEye, kTowardsLight,
-                                                                    viewport::SceneEffect::kShadowLamp));
+    const QColor shadow =
+        viewport::SceneEffect::shade(backgroundColour(), up, towardsEye, kTowardsLight, viewport::SceneEffect::kShadowLamp);
+    for (viewport::SceneEffect* e : {d->effect, d->openEffect, d->innerEffect}) {
+        e->setLight(kTowardsLight);
+        e->setShadowPlane(d->matZ, shadow);
+    }
     d->input->setViewAxes(mc.right(), mc.up(), mc.forward());
     emit viewChanged();
 }
