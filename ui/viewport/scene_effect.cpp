@@ -37,8 +37,7 @@ void main()
     vec3 world = (modelMatrix * vec4(vertexPosition, 1.0)).xyz;
     vec3 n = normalize(modelNormalMatrix * vertexNormal);
     vec3 v = normalize(eyePosition - world);
-    float coaxial = dot(n, v);
-    if (coaxial < 0.0) { n = -n; coaxial = -coaxial; }  // two-sided: the lumen is seen from inside
+    float coaxial = max(dot(n, v), 0.0);
     float diffuse = max(dot(n, lightDirection), 0.0) * lampVisibility;
     float specular = pow(max(dot(n, normalize(lightDirection + v)), 0.0), 40.0) * 0.12 * lampVisibility;
     colour = clamp(kd * (0.18 + 0.55 * diffuse + 0.35 * coaxial) + vec3(specular), 0.0, 1.0);
@@ -130,9 +129,12 @@ SceneEffect::SceneEffect(Shadow shadow, Qt3DCore::QNode* parent) : Qt3DRender::Q
             if (program == planar && shadow == Shadow::None) continue;
             Qt3DRender::QRenderPass* pass = makePass(QString::fromLatin1(e.name), program, technique);
             if (!(e.red && e.greenBlue)) addMask(pass, e.red, e.greenBlue);
-            if (program == planar && shadow == Shadow::ClosedSurface) {
-                // A closed, consistently wound surface covers its shadow once with
-                // each winding: one of them is enough, whichever way it faces.
+            // Shading: every surface is wound counter-clockwise seen from outside its
+            // material (simcore's vessels and instruments, our tubes), so faces turned
+            // away are always hidden behind others; the lumen, seen from the cavity,
+            // faces the eye. Planar shadow: a closed, consistently wound surface covers
+            // its shadow once with each winding, so one of them is enough.
+            if (program == shading || shadow == Shadow::ClosedSurface) {
                 auto* cull = new Qt3DRender::QCullFace(pass);
                 cull->setMode(Qt3DRender::QCullFace::Back);
                 pass->addRenderState(cull);
@@ -170,13 +172,8 @@ Qt3DRender::QMaterial* SceneEffect::createMaterial(const QColor& diffuse, float 
 QColor SceneEffect::shade(const QColor& diffuse, const QVector3D& normal, const QVector3D& towardsEye,
                           const QVector3D& towardsLight, float lampVisibility)
 {
-    QVector3D n = normal.normalized();
-    const QVector3D v = towardsEye.normalized(), l = towardsLight.normalized();
-    float coaxial = QVector3D::dotProduct(n, v);
-    if (coaxial < 0.f) {
-        n = -n;
-        coaxial = -coaxial;
-    }
+    const QVector3D n = normal.normalized(), v = towardsEye.normalized(), l = towardsLight.normalized();
+    const float coaxial = std::max(QVector3D::dotProduct(n, v), 0.f);
     const float lamp = std::max(QVector3D::dotProduct(n, l), 0.f) * lampVisibility;
     const float specular =
         std::pow(std::max(QVector3D::dotProduct(n, (l + v).normalized()), 0.f), 40.f) * 0.12f * lampVisibility;

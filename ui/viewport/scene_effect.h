@@ -3,8 +3,9 @@
 // built to be cheap in a software rasteriser (Mesa llvmpipe), where the frame is
 // bound by per-pixel work:
 // - lighting is evaluated per vertex (ambient, oblique lamp, coaxial microscope
-//   light, a small specular; two-sided) and the fragment shader only writes the
-//   interpolated colour;
+//   light, a small specular) and the fragment shader only writes the interpolated
+//   colour; faces turned away from the eye are culled (all meshes are wound
+//   counter-clockwise seen from outside their material);
 // - shadows are planar: every object is drawn a second time flattened along the
 //   light onto the mat's plane, in the mat's shadowed colour. No shadow map, no
 //   extra render pass per frame; the mat itself is the clear colour (a flat,
