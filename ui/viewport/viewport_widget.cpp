@@ -21,15 +21,15 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
-#include <QSurfaceFormat>
 #include <QQuaternion>
+#include <QSurfaceFormat>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 
 #include <cmath>
 #include <map>
-#include <tuple>
 #include <memory>
+#include <tuple>
 
 namespace ui {
 
