@@ -78,6 +78,101 @@
     </message>
 </context>
 <context>
+    <name>ui::AccountsDialog</name>
+    <message>
+        <source>Trainee</source>
+        <translation>Weiterbildungsassistent(in)</translation>
+    </message>
+    <message>
+        <source>Supervisor</source>
+        <translation>Supervisor(in)</translation>
+    </message>
+    <message>
+        <source>Administrator</source>
+        <translation>Administrator(in)</translation>
+    </message>
+    <message>
+        <source>Accounts</source>
+        <translation>Konten</translation>
+    </message>
+    <message>
+        <source>User name</source>
+        <translation>Benutzername</translation>
+    </message>
+    <message>
+        <source>Display name</source>
+        <translation>Anzeigename</translation>
+    </message>
+    <message>
+        <source>Role</source>
+        <translation>Rolle</translation>
+    </message>
+    <message>
+        <source>Cohorts</source>
+        <translation>Kohorten</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>New account…</source>
+        <translation>Neues Konto…</translation>
+    </message>
+    <message>
+        <source>Reset password…</source>
+        <translation>Passwort zurücksetzen…</translation>
+    </message>
+    <message>
+        <source>Deactivate</source>
+        <translation>Deaktivieren</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+    <message>
+        <source>Deactivated accounts cannot sign in; their records are kept.</source>
+        <translation>Deaktivierte Konten können sich nicht anmelden; ihre Daten bleiben erhalten.</translation>
+    </message>
+    <message>
+        <source>The accounts could not be read: %1</source>
+        <translation>Die Konten konnten nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>active</source>
+        <translation>aktiv</translation>
+    </message>
+    <message>
+        <source>deactivated</source>
+        <translation>deaktiviert</translation>
+    </message>
+    <message>
+        <source>Reactivate</source>
+        <translation>Wieder aktivieren</translation>
+    </message>
+    <message>
+        <source>The account was created.</source>
+        <translation>Das Konto wurde angelegt.</translation>
+    </message>
+    <message>
+        <source>The password of %1 was reset.</source>
+        <translation>Das Passwort von %1 wurde zurückgesetzt.</translation>
+    </message>
+    <message>
+        <source>The account could not be changed: %1</source>
+        <translation>Das Konto konnte nicht geändert werden: %1</translation>
+    </message>
+    <message>
+        <source>%1 can sign in again.</source>
+        <translation>%1 kann sich wieder anmelden.</translation>
+    </message>
+    <message>
+        <source>%1 was deactivated; the records are kept.</source>
+        <translation>%1 wurde deaktiviert; die Daten bleiben erhalten.</translation>
+    </message>
+</context>
+<context>
     <name>ui::HelpPanel</name>
     <message>
         <source>&lt;b&gt;Controls&lt;/b&gt;</source>
@@ -263,6 +358,49 @@
     </message>
 </context>
 <context>
+    <name>ui::LockScreen</name>
+    <message>
+        <source>Sign in as another user</source>
+        <translation>Als anderer Benutzer anmelden</translation>
+    </message>
+    <message>
+        <source>User name</source>
+        <translation>Benutzername</translation>
+    </message>
+    <message>
+        <source>Password</source>
+        <translation>Passwort</translation>
+    </message>
+    <message>
+        <source>MicroSim — Sign in</source>
+        <translation>MicroSim — Anmelden</translation>
+    </message>
+    <message>
+        <source>Sign in</source>
+        <translation>Anmelden</translation>
+    </message>
+    <message>
+        <source>Locked by %1</source>
+        <translation>Gesperrt von %1</translation>
+    </message>
+    <message>
+        <source>Unlock</source>
+        <translation>Entsperren</translation>
+    </message>
+    <message>
+        <source>This workstation was locked. Enter your password to continue where you left off.</source>
+        <translation>Dieser Arbeitsplatz wurde gesperrt. Geben Sie Ihr Passwort ein, um dort weiterzumachen, wo Sie aufgehört haben.</translation>
+    </message>
+    <message>
+        <source>Enter your user name.</source>
+        <translation>Geben Sie Ihren Benutzernamen ein.</translation>
+    </message>
+    <message>
+        <source>Signing in as another user ends %1's session.</source>
+        <translation>Die Anmeldung als anderer Benutzer beendet die Sitzung von %1.</translation>
+    </message>
+</context>
+<context>
     <name>ui::LoginDialog</name>
     <message>
         <source>MicroSim — Sign in</source>
@@ -303,7 +441,9 @@
     <message numerus="yes">
         <source>Too many failed attempts. Try again in %n second(s).</source>
         <translation>
-            <numerusform>Zu viele Fehlversuche. Versuchen Sie es in %n Sekunde erneut.</numerusform><numerusform>Zu viele Fehlversuche. Versuchen Sie es in %n Sekunden erneut.</numerusform></translation>
+            <numerusform>Zu viele Fehlversuche. Versuchen Sie es in %n Sekunde erneut.</numerusform>
+            <numerusform>Zu viele Fehlversuche. Versuchen Sie es in %n Sekunden erneut.</numerusform>
+        </translation>
     </message>
     <message>
         <source>This account has been deactivated. Ask an administrator.</source>
@@ -361,6 +501,227 @@ Ein Simulator für das Training mikrovaskulärer Anastomosen.</translation>
     <message>
         <source>This lesson's scene is invalid: %1</source>
         <translation>Die Szene dieser Lektion ist ungültig: %1</translation>
+    </message>
+    <message>
+        <source>Change &amp;password…</source>
+        <translation>&amp;Passwort ändern…</translation>
+    </message>
+    <message>
+        <source>&amp;Lock</source>
+        <translation>&amp;Sperren</translation>
+    </message>
+    <message>
+        <source>&amp;Administration</source>
+        <translation>&amp;Verwaltung</translation>
+    </message>
+    <message>
+        <source>&amp;Back up database…</source>
+        <translation>Datenbank &amp;sichern…</translation>
+    </message>
+    <message>
+        <source>&amp;Restore from backup…</source>
+        <translation>Aus Sicherung &amp;wiederherstellen…</translation>
+    </message>
+    <message>
+        <source>&amp;Accounts…</source>
+        <translation>&amp;Konten…</translation>
+    </message>
+    <message>
+        <source>&amp;Idle lock time…</source>
+        <translation>Sperre bei &amp;Inaktivität…</translation>
+    </message>
+    <message>
+        <source>MicroSim — Locked</source>
+        <translation>MicroSim — Gesperrt</translation>
+    </message>
+    <message>
+        <source>The database could not be read: %1</source>
+        <translation>Die Datenbank konnte nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>MicroSim databases (*.sqlite);;All files (*)</source>
+        <translation>MicroSim-Datenbanken (*.sqlite);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Back up database</source>
+        <translation>Datenbank sichern</translation>
+    </message>
+    <message>
+        <source>Restore from backup</source>
+        <translation>Aus Sicherung wiederherstellen</translation>
+    </message>
+    <message>
+        <source>Your password was changed.</source>
+        <translation>Ihr Passwort wurde geändert.</translation>
+    </message>
+    <message>
+        <source>Backup written to %1</source>
+        <translation>Sicherung geschrieben nach %1</translation>
+    </message>
+    <message>
+        <source>The backup could not be written: %1</source>
+        <translation>Die Sicherung konnte nicht geschrieben werden: %1</translation>
+    </message>
+    <message>
+        <source>Replace the database with the backup %1?</source>
+        <translation>Die Datenbank durch die Sicherung %1 ersetzen?</translation>
+    </message>
+    <message>
+        <source>The current database is not deleted: it is kept beside it. Your session ends and everyone signs in again with the accounts of the backup.</source>
+        <translation>Die aktuelle Datenbank wird nicht gelöscht, sondern daneben aufbewahrt. Ihre Sitzung endet, und alle melden sich mit den Konten der Sicherung neu an.</translation>
+    </message>
+    <message>
+        <source>Restore</source>
+        <translation>Wiederherstellen</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>The database was restored from %1; the previous file was kept as %2. Sign in again.</source>
+        <translation>Die Datenbank wurde aus %1 wiederhergestellt; die bisherige Datei wurde als %2 aufbewahrt. Melden Sie sich erneut an.</translation>
+    </message>
+    <message>
+        <source>The database cannot be opened again: %1
+MicroSim quits.</source>
+        <translation>Die Datenbank kann nicht wieder geöffnet werden: %1
+MicroSim wird beendet.</translation>
+    </message>
+    <message>
+        <source>The backup could not be restored: %1
+The database was not changed.</source>
+        <translation>Die Sicherung konnte nicht wiederhergestellt werden: %1
+Die Datenbank wurde nicht verändert.</translation>
+    </message>
+    <message>
+        <source>Idle lock time</source>
+        <translation>Sperre bei Inaktivität</translation>
+    </message>
+    <message>
+        <source>Lock the screen after this many minutes without input (0 = never):</source>
+        <translation>Bildschirm nach so vielen Minuten ohne Eingabe sperren (0 = nie):</translation>
+    </message>
+    <message numerus="yes">
+        <source>The screen now locks after %n minute(s) without input.</source>
+        <translation>
+            <numerusform>Der Bildschirm wird jetzt nach %n Minute ohne Eingabe gesperrt.</numerusform><numerusform>Der Bildschirm wird jetzt nach %n Minuten ohne Eingabe gesperrt.</numerusform></translation>
+    </message>
+    <message>
+        <source>The setting could not be changed: %1</source>
+        <translation>Die Einstellung konnte nicht geändert werden: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ui::NewAccountDialog</name>
+    <message>
+        <source>New account</source>
+        <translation>Neues Konto</translation>
+    </message>
+    <message>
+        <source>User name</source>
+        <translation>Benutzername</translation>
+    </message>
+    <message>
+        <source>Display name</source>
+        <translation>Anzeigename</translation>
+    </message>
+    <message>
+        <source>Role</source>
+        <translation>Rolle</translation>
+    </message>
+    <message>
+        <source>Cohort (new names are created)</source>
+        <translation>Kohorte (neue Namen werden angelegt)</translation>
+    </message>
+    <message>
+        <source>Password</source>
+        <translation>Passwort</translation>
+    </message>
+    <message>
+        <source>Repeat password</source>
+        <translation>Passwort wiederholen</translation>
+    </message>
+    <message>
+        <source>Create account</source>
+        <translation>Konto anlegen</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Enter a user name.</source>
+        <translation>Geben Sie einen Benutzernamen ein.</translation>
+    </message>
+    <message numerus="yes">
+        <source>The password needs at least %n characters.</source>
+        <translation>
+            <numerusform>Das Passwort braucht mindestens %n Zeichen.</numerusform><numerusform>Das Passwort braucht mindestens %n Zeichen.</numerusform></translation>
+    </message>
+    <message>
+        <source>The two passwords differ.</source>
+        <translation>Die beiden Passwörter stimmen nicht überein.</translation>
+    </message>
+    <message>
+        <source>The account could not be created: %1</source>
+        <translation>Das Konto konnte nicht angelegt werden: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ui::PasswordDialog</name>
+    <message>
+        <source>Change password</source>
+        <translation>Passwort ändern</translation>
+    </message>
+    <message>
+        <source>Reset password of %1</source>
+        <translation>Passwort von %1 zurücksetzen</translation>
+    </message>
+    <message>
+        <source>Current password</source>
+        <translation>Aktuelles Passwort</translation>
+    </message>
+    <message>
+        <source>New password</source>
+        <translation>Neues Passwort</translation>
+    </message>
+    <message>
+        <source>Repeat new password</source>
+        <translation>Neues Passwort wiederholen</translation>
+    </message>
+    <message>
+        <source>Set password</source>
+        <translation>Passwort setzen</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Signed in as %1.</source>
+        <translation>Angemeldet als %1.</translation>
+    </message>
+    <message>
+        <source>The new password replaces the old one at once and clears a lockout.</source>
+        <translation>Das neue Passwort ersetzt das alte sofort und hebt eine Sperre auf.</translation>
+    </message>
+    <message numerus="yes">
+        <source>The password needs at least %n characters.</source>
+        <translation>
+            <numerusform>Das Passwort braucht mindestens %n Zeichen.</numerusform><numerusform>Das Passwort braucht mindestens %n Zeichen.</numerusform></translation>
+    </message>
+    <message>
+        <source>The two new passwords differ.</source>
+        <translation>Die beiden neuen Passwörter stimmen nicht überein.</translation>
+    </message>
+    <message>
+        <source>The current password is wrong.</source>
+        <translation>Das aktuelle Passwort ist falsch.</translation>
+    </message>
+    <message>
+        <source>The password could not be set: %1</source>
+        <translation>Das Passwort konnte nicht gesetzt werden: %1</translation>
     </message>
 </context>
 <context>

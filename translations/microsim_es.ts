@@ -78,6 +78,101 @@
     </message>
 </context>
 <context>
+    <name>ui::AccountsDialog</name>
+    <message>
+        <source>Trainee</source>
+        <translation>Residente</translation>
+    </message>
+    <message>
+        <source>Supervisor</source>
+        <translation>Supervisor(a)</translation>
+    </message>
+    <message>
+        <source>Administrator</source>
+        <translation>Administrador(a)</translation>
+    </message>
+    <message>
+        <source>Accounts</source>
+        <translation>Cuentas</translation>
+    </message>
+    <message>
+        <source>User name</source>
+        <translation>Nombre de usuario</translation>
+    </message>
+    <message>
+        <source>Display name</source>
+        <translation>Nombre visible</translation>
+    </message>
+    <message>
+        <source>Role</source>
+        <translation>Rol</translation>
+    </message>
+    <message>
+        <source>Cohorts</source>
+        <translation>Cohortes</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Estado</translation>
+    </message>
+    <message>
+        <source>New account…</source>
+        <translation>Cuenta nueva…</translation>
+    </message>
+    <message>
+        <source>Reset password…</source>
+        <translation>Restablecer contraseña…</translation>
+    </message>
+    <message>
+        <source>Deactivate</source>
+        <translation>Desactivar</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Cerrar</translation>
+    </message>
+    <message>
+        <source>Deactivated accounts cannot sign in; their records are kept.</source>
+        <translation>Las cuentas desactivadas no pueden iniciar sesión; sus registros se conservan.</translation>
+    </message>
+    <message>
+        <source>The accounts could not be read: %1</source>
+        <translation>No se pudieron leer las cuentas: %1</translation>
+    </message>
+    <message>
+        <source>active</source>
+        <translation>activa</translation>
+    </message>
+    <message>
+        <source>deactivated</source>
+        <translation>desactivada</translation>
+    </message>
+    <message>
+        <source>Reactivate</source>
+        <translation>Reactivar</translation>
+    </message>
+    <message>
+        <source>The account was created.</source>
+        <translation>La cuenta se ha creado.</translation>
+    </message>
+    <message>
+        <source>The password of %1 was reset.</source>
+        <translation>Se ha restablecido la contraseña de %1.</translation>
+    </message>
+    <message>
+        <source>The account could not be changed: %1</source>
+        <translation>No se pudo modificar la cuenta: %1</translation>
+    </message>
+    <message>
+        <source>%1 can sign in again.</source>
+        <translation>%1 puede volver a iniciar sesión.</translation>
+    </message>
+    <message>
+        <source>%1 was deactivated; the records are kept.</source>
+        <translation>%1 se ha desactivado; los registros se conservan.</translation>
+    </message>
+</context>
+<context>
     <name>ui::HelpPanel</name>
     <message>
         <source>&lt;b&gt;Controls&lt;/b&gt;</source>
@@ -263,6 +358,49 @@
     </message>
 </context>
 <context>
+    <name>ui::LockScreen</name>
+    <message>
+        <source>Sign in as another user</source>
+        <translation>Iniciar sesión con otro usuario</translation>
+    </message>
+    <message>
+        <source>User name</source>
+        <translation>Nombre de usuario</translation>
+    </message>
+    <message>
+        <source>Password</source>
+        <translation>Contraseña</translation>
+    </message>
+    <message>
+        <source>MicroSim — Sign in</source>
+        <translation>MicroSim — Iniciar sesión</translation>
+    </message>
+    <message>
+        <source>Sign in</source>
+        <translation>Iniciar sesión</translation>
+    </message>
+    <message>
+        <source>Locked by %1</source>
+        <translation>Bloqueado por %1</translation>
+    </message>
+    <message>
+        <source>Unlock</source>
+        <translation>Desbloquear</translation>
+    </message>
+    <message>
+        <source>This workstation was locked. Enter your password to continue where you left off.</source>
+        <translation>Este puesto de trabajo se ha bloqueado. Introduzca su contraseña para continuar donde lo dejó.</translation>
+    </message>
+    <message>
+        <source>Enter your user name.</source>
+        <translation>Introduzca su nombre de usuario.</translation>
+    </message>
+    <message>
+        <source>Signing in as another user ends %1's session.</source>
+        <translation>Iniciar sesión con otro usuario cierra la sesión de %1.</translation>
+    </message>
+</context>
+<context>
     <name>ui::LoginDialog</name>
     <message>
         <source>MicroSim — Sign in</source>
@@ -303,7 +441,9 @@
     <message numerus="yes">
         <source>Too many failed attempts. Try again in %n second(s).</source>
         <translation>
-            <numerusform>Demasiados intentos fallidos. Vuelva a intentarlo en %n segundo.</numerusform><numerusform>Demasiados intentos fallidos. Vuelva a intentarlo en %n segundos.</numerusform></translation>
+            <numerusform>Demasiados intentos fallidos. Vuelva a intentarlo en %n segundo.</numerusform>
+            <numerusform>Demasiados intentos fallidos. Vuelva a intentarlo en %n segundos.</numerusform>
+        </translation>
     </message>
     <message>
         <source>This account has been deactivated. Ask an administrator.</source>
@@ -361,6 +501,227 @@ Un simulador para el entrenamiento en anastomosis microvascular.</translation>
     <message>
         <source>This lesson's scene is invalid: %1</source>
         <translation>La escena de esta lección no es válida: %1</translation>
+    </message>
+    <message>
+        <source>Change &amp;password…</source>
+        <translation>Cambiar &amp;contraseña…</translation>
+    </message>
+    <message>
+        <source>&amp;Lock</source>
+        <translation>&amp;Bloquear</translation>
+    </message>
+    <message>
+        <source>&amp;Administration</source>
+        <translation>&amp;Administración</translation>
+    </message>
+    <message>
+        <source>&amp;Back up database…</source>
+        <translation>&amp;Copia de seguridad de la base de datos…</translation>
+    </message>
+    <message>
+        <source>&amp;Restore from backup…</source>
+        <translation>&amp;Restaurar desde copia de seguridad…</translation>
+    </message>
+    <message>
+        <source>&amp;Accounts…</source>
+        <translation>C&amp;uentas…</translation>
+    </message>
+    <message>
+        <source>&amp;Idle lock time…</source>
+        <translation>Bloqueo por &amp;inactividad…</translation>
+    </message>
+    <message>
+        <source>MicroSim — Locked</source>
+        <translation>MicroSim — Bloqueado</translation>
+    </message>
+    <message>
+        <source>The database could not be read: %1</source>
+        <translation>No se pudo leer la base de datos: %1</translation>
+    </message>
+    <message>
+        <source>MicroSim databases (*.sqlite);;All files (*)</source>
+        <translation>Bases de datos de MicroSim (*.sqlite);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Back up database</source>
+        <translation>Copia de seguridad de la base de datos</translation>
+    </message>
+    <message>
+        <source>Restore from backup</source>
+        <translation>Restaurar desde copia de seguridad</translation>
+    </message>
+    <message>
+        <source>Your password was changed.</source>
+        <translation>Su contraseña se ha cambiado.</translation>
+    </message>
+    <message>
+        <source>Backup written to %1</source>
+        <translation>Copia de seguridad guardada en %1</translation>
+    </message>
+    <message>
+        <source>The backup could not be written: %1</source>
+        <translation>No se pudo guardar la copia de seguridad: %1</translation>
+    </message>
+    <message>
+        <source>Replace the database with the backup %1?</source>
+        <translation>¿Sustituir la base de datos por la copia de seguridad %1?</translation>
+    </message>
+    <message>
+        <source>The current database is not deleted: it is kept beside it. Your session ends and everyone signs in again with the accounts of the backup.</source>
+        <translation>La base de datos actual no se borra: se conserva a su lado. Su sesión termina y todos vuelven a iniciar sesión con las cuentas de la copia de seguridad.</translation>
+    </message>
+    <message>
+        <source>Restore</source>
+        <translation>Restaurar</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>The database was restored from %1; the previous file was kept as %2. Sign in again.</source>
+        <translation>La base de datos se ha restaurado desde %1; el archivo anterior se ha conservado como %2. Vuelva a iniciar sesión.</translation>
+    </message>
+    <message>
+        <source>The database cannot be opened again: %1
+MicroSim quits.</source>
+        <translation>No se puede volver a abrir la base de datos: %1
+MicroSim se cerrará.</translation>
+    </message>
+    <message>
+        <source>The backup could not be restored: %1
+The database was not changed.</source>
+        <translation>No se pudo restaurar la copia de seguridad: %1
+La base de datos no se ha modificado.</translation>
+    </message>
+    <message>
+        <source>Idle lock time</source>
+        <translation>Bloqueo por inactividad</translation>
+    </message>
+    <message>
+        <source>Lock the screen after this many minutes without input (0 = never):</source>
+        <translation>Bloquear la pantalla tras estos minutos sin actividad (0 = nunca):</translation>
+    </message>
+    <message numerus="yes">
+        <source>The screen now locks after %n minute(s) without input.</source>
+        <translation>
+            <numerusform>La pantalla se bloqueará ahora tras %n minuto sin actividad.</numerusform><numerusform>La pantalla se bloqueará ahora tras %n minutos sin actividad.</numerusform></translation>
+    </message>
+    <message>
+        <source>The setting could not be changed: %1</source>
+        <translation>No se pudo cambiar el ajuste: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ui::NewAccountDialog</name>
+    <message>
+        <source>New account</source>
+        <translation>Cuenta nueva</translation>
+    </message>
+    <message>
+        <source>User name</source>
+        <translation>Nombre de usuario</translation>
+    </message>
+    <message>
+        <source>Display name</source>
+        <translation>Nombre visible</translation>
+    </message>
+    <message>
+        <source>Role</source>
+        <translation>Rol</translation>
+    </message>
+    <message>
+        <source>Cohort (new names are created)</source>
+        <translation>Cohorte (los nombres nuevos se crean)</translation>
+    </message>
+    <message>
+        <source>Password</source>
+        <translation>Contraseña</translation>
+    </message>
+    <message>
+        <source>Repeat password</source>
+        <translation>Repetir contraseña</translation>
+    </message>
+    <message>
+        <source>Create account</source>
+        <translation>Crear cuenta</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>Enter a user name.</source>
+        <translation>Introduzca un nombre de usuario.</translation>
+    </message>
+    <message numerus="yes">
+        <source>The password needs at least %n characters.</source>
+        <translation>
+            <numerusform>La contraseña necesita al menos %n carácter.</numerusform><numerusform>La contraseña necesita al menos %n caracteres.</numerusform></translation>
+    </message>
+    <message>
+        <source>The two passwords differ.</source>
+        <translation>Las dos contraseñas no coinciden.</translation>
+    </message>
+    <message>
+        <source>The account could not be created: %1</source>
+        <translation>No se pudo crear la cuenta: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ui::PasswordDialog</name>
+    <message>
+        <source>Change password</source>
+        <translation>Cambiar contraseña</translation>
+    </message>
+    <message>
+        <source>Reset password of %1</source>
+        <translation>Restablecer la contraseña de %1</translation>
+    </message>
+    <message>
+        <source>Current password</source>
+        <translation>Contraseña actual</translation>
+    </message>
+    <message>
+        <source>New password</source>
+        <translation>Contraseña nueva</translation>
+    </message>
+    <message>
+        <source>Repeat new password</source>
+        <translation>Repetir la contraseña nueva</translation>
+    </message>
+    <message>
+        <source>Set password</source>
+        <translation>Establecer contraseña</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancelar</translation>
+    </message>
+    <message>
+        <source>Signed in as %1.</source>
+        <translation>Sesión iniciada como %1.</translation>
+    </message>
+    <message>
+        <source>The new password replaces the old one at once and clears a lockout.</source>
+        <translation>La contraseña nueva sustituye a la anterior de inmediato y anula un bloqueo.</translation>
+    </message>
+    <message numerus="yes">
+        <source>The password needs at least %n characters.</source>
+        <translation>
+            <numerusform>La contraseña necesita al menos %n carácter.</numerusform><numerusform>La contraseña necesita al menos %n caracteres.</numerusform></translation>
+    </message>
+    <message>
+        <source>The two new passwords differ.</source>
+        <translation>Las dos contraseñas nuevas no coinciden.</translation>
+    </message>
+    <message>
+        <source>The current password is wrong.</source>
+        <translation>La contraseña actual es incorrecta.</translation>
+    </message>
+    <message>
+        <source>The password could not be set: %1</source>
+        <translation>No se pudo establecer la contraseña: %1</translation>
     </message>
 </context>
 <context>

@@ -62,24 +62,30 @@ void LoginDialog::tryLogin()
         return;
     }
     password_->clear();
+    if (result.status == db::LoginStatus::Ok) {
+        user_ = result.user;
+        accept();
+        return;
+    }
+    message_->setText(messageFor(result));
+    password_->setFocus();
+}
+
+QString LoginDialog::messageFor(const db::LoginResult& result)
+{
     switch (result.status) {
     case db::LoginStatus::Ok:
-        user_ = result.user;
-        break;
+        return {};
     case db::LoginStatus::BadCredentials:
-        message_->setText(tr("Unknown user name or wrong password."));
-        password_->setFocus();
-        return;
+        return tr("Unknown user name or wrong password.");
     case db::LoginStatus::LockedOut: {
         const qint64 seconds = std::max<qint64>(1, QDateTime::currentDateTimeUtc().secsTo(result.lockedUntil));
-        message_->setText(tr("Too many failed attempts. Try again in %n second(s).", nullptr, int(seconds)));
-        return;
+        return tr("Too many failed attempts. Try again in %n second(s).", nullptr, int(seconds));
     }
     case db::LoginStatus::Deactivated:
-        message_->setText(tr("This account has been deactivated. Ask an administrator."));
-        return;
+        return tr("This account has been deactivated. Ask an administrator.");
     }
-    accept();
+    return {};
 }
 
 }  // namespace ui

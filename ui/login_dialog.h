@@ -11,6 +11,7 @@ class QPushButton;
 
 namespace db {
 class AccountRepository;
+struct LoginResult;
 }
 
 namespace ui {
@@ -22,6 +23,10 @@ class LoginDialog : public QDialog {
 public:
     explicit LoginDialog(db::AccountRepository& accounts, QWidget* parent = nullptr);
     const std::optional<db::User>& user() const { return user_; }
+
+    // What to tell the person after a refused sign-in (also used by the lock
+    // screen); empty for LoginStatus::Ok.
+    static QString messageFor(const db::LoginResult& result);
 
 private:
     void tryLogin();

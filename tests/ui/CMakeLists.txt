@@ -12,3 +12,5 @@ microsim_add_test(tst_main_window SOURCES tst_main_window.cpp LIBS ui LABEL ui G
 microsim_add_test(tst_viewport_stereo SOURCES tst_viewport_stereo.cpp LIBS ui LABEL ui GUI)
 microsim_add_test(tst_viewport_frames SOURCES tst_viewport_frames.cpp LIBS ui LABEL ui GUI)
 microsim_add_test(tst_hud_panel SOURCES tst_hud_panel.cpp LIBS ui LABEL ui GUI)
+microsim_add_test(tst_idle_lock SOURCES tst_idle_lock.cpp ui_test_util.h LIBS ui LABEL ui GUI)
+microsim_add_test(tst_admin_menu SOURCES tst_admin_menu.cpp ui_test_util.h LIBS ui LABEL ui GUI)
