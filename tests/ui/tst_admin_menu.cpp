@@ -38,6 +38,7 @@ private slots:
     void changeOwnPassword();
     void backupWritesACopyAndNeverOverwrites();
     void restoreAsksFirstAndReopens();
+    void failedRestoreKeepsTheSession();
     void deactivateAndResetPassword();
     void createAccount();
     void idleLockTime();
@@ -212,6 +213,33 @@ void TstAdminMenu::restoreAsksFirstAndReopens()
     QCOMPARE(started.count(), 1);
     QCOMPARE(ending.count(), 1);  // nobody was signed in to end
     QCOMPARE(w->user().name, QStringLiteral("chief"));
+}
+
+void TstAdminMenu::failedRestoreKeepsTheSession()
+{
+    auto w = window(accounts_.admin);
+    answer_ = dir_->filePath(QStringLiteral("not-a-backup.sqlite"));
+    {
+        QFile f(answer_);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(QByteArray(8192, 'x'));
+    }
+    QSignalSpy started(w.get(), &ui::MainWindow::sessionStarted);
+    QString warning;
+    whenModal<QMessageBox>([&](QMessageBox* box) {
+        QTest::mouseClick(box->findChild<QPushButton*>(QStringLiteral("confirmRestore")), Qt::LeftButton);
+        whenModal<QMessageBox>([&](QMessageBox* failure) {
+            warning = failure->text();
+            failure->accept();
+        });
+    }, "confirmRestoreBox");
+    child<QAction>(*w, "actionRestore")->trigger();
+    QVERIFY2(warning.contains(QStringLiteral("could not be restored")), qPrintable(warning));
+    QVERIFY(!w->isLocked());
+    QCOMPARE(started.count(), 1);
+    QCOMPARE(w->user().id, accounts_.admin.id);
+    QCOMPARE(db::AccountRepository(*w->database()).userCount(), 2);
+    QVERIFY(QDir(dir_->path()).entryList({QStringLiteral("t.sqlite.before-restore-*")}).isEmpty());
 }
 
 void TstAdminMenu::deactivateAndResetPassword()
