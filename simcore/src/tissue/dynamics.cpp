@@ -53,14 +53,14 @@ double DynamicsSolver::maxStableStep(const MassSpringState& s) const
 
 double DynamicsSolver::totalEnergy(const MassSpringState& s) const
 {
-    return model_.kineticEnergy(s.velocities) + model_.potentialEnergy(s.positions, s.broken);
+    return model_.kineticEnergy(s.velocities) + model_.potentialEnergy(s.positions, s.broken, s.externalForces);
 }
 
 void DynamicsSolver::accelerations(const std::vector<Vec3>& x, const std::vector<Vec3>& v, const MassSpringState& s,
                                    std::vector<Vec3>& a)
 {
     const auto& m = model_.mesh();
-    model_.forces(x, s.broken, f_);
+    model_.forces(x, s.broken, f_, s.externalForces);
     a.resize(m.nodeCount());
     for (std::size_t i = 0; i < m.nodeCount(); ++i)
         a[i] = s.constrained(m, i) ? Vec3::Zero().eval() : ((f_[i] - m.damping[i] * v[i]) / m.masses[i]).eval();
@@ -82,7 +82,7 @@ bool DynamicsSolver::implicitEuler(MassSpringState& s, double h)
     for (int it = 0; it < def_.newtonIterations; ++it) {
         for (std::size_t i = 0; i < m.nodeCount(); ++i)
             if (dof[i] >= 0) x[i] = s.positions[i] + h * vn[i];
-        model_.forces(x, s.broken, f_);
+        model_.forces(x, s.broken, f_, s.externalForces);
         for (std::size_t i = 0; i < m.nodeCount(); ++i)
             if (dof[i] >= 0)
                 g.segment<3>(3 * dof[i]) = m.masses[i] * (vn[i] - v0[i]) - h * (f_[i] - m.damping[i] * vn[i]);

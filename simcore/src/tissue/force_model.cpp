@@ -1,7 +1,9 @@
+#include <simcore/definition_error.h>
 #include <simcore/tissue/force_model.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace simcore {
 
@@ -27,6 +29,7 @@ ForceModel::ForceModel(const MassSpringTemplate& mesh, const Vec3& gravity)
         damage_[l] = law.damageStrain;
         failure_[l] = law.failureStrain;
     }
+    shortest_ = l0_.empty() ? std::numeric_limits<double>::infinity() : *std::min_element(l0_.begin(), l0_.end());
 }
 
 LinkTension ForceModel::tension(std::size_t l, double len) const
@@ -39,12 +42,27 @@ LinkTension ForceModel::tension(std::size_t l, double len) const
     return {s * d, s * (1.0 + be)};
 }
 
-void ForceModel::forces(const std::vector<Vec3>& x, const std::vector<std::uint8_t>& broken,
-                        std::vector<Vec3>& f) const
+void ForceModel::checkExternal(const std::vector<Vec3>& external) const
 {
+    if (external.empty()) return;
+    if (external.size() != nodeCount())
+        throw DefinitionError("MassSpringState.externalForces",
+                              "has " + std::to_string(external.size()) + " entries for "
+                                  + std::to_string(nodeCount()) + " nodes (empty means none)");
+    for (std::size_t a = 0; a < external.size(); ++a)
+        if (!external[a].allFinite())
+            throw DefinitionError("MassSpringState.externalForces[" + std::to_string(a) + "]", "not finite");
+}
+
+void ForceModel::forces(const std::vector<Vec3>& x, const std::vector<std::uint8_t>& broken,
+                        std::vector<Vec3>& f, const std::vector<Vec3>& external) const
+{
+    checkExternal(external);
     const std::size_t n = nodeCount();
     f.resize(n);
     for (std::size_t a = 0; a < n; ++a) f[a] = mesh_->masses[a] * gravity_;
+    if (!external.empty())
+        for (std::size_t a = 0; a < n; ++a) f[a] += external[a];
     for (std::size_t l = 0; l < i_.size(); ++l) {
         if (broken[l]) continue;
         const Vec3 d = x[j_[l]] - x[i_[l]];
@@ -67,10 +85,14 @@ double exponentialEnergy(double k0, double a, double d)
 
 }  // namespace
 
-double ForceModel::potentialEnergy(const std::vector<Vec3>& x, const std::vector<std::uint8_t>& broken) const
+double ForceModel::potentialEnergy(const std::vector<Vec3>& x, const std::vector<std::uint8_t>& broken,
+                                   const std::vector<Vec3>& external) const
 {
+    checkExternal(external);
     double e = elasticEnergy(x, broken);
     for (std::size_t a = 0; a < nodeCount(); ++a) e -= mesh_->masses[a] * gravity_.dot(x[a]);
+    if (!external.empty())
+        for (std::size_t a = 0; a < nodeCount(); ++a) e -= external[a].dot(x[a]);
     return e;
 }
 
@@ -97,12 +119,18 @@ double ForceModel::kineticEnergy(const std::vector<Vec3>& v) const
 
 ForceModel::Residual ForceModel::residual(const MassSpringState& s) const
 {
+    checkExternal(s.externalForces);
     const std::size_t n = nodeCount();
     std::vector<Vec3> f(n);
     std::vector<double> mag(n);
+    const bool ext = !s.externalForces.empty();
     for (std::size_t a = 0; a < n; ++a) {
         f[a] = mesh_->masses[a] * gravity_;
         mag[a] = f[a].norm();
+        if (ext) {
+            f[a] += s.externalForces[a];
+            mag[a] += s.externalForces[a].norm();
+        }
     }
     for (std::size_t l = 0; l < i_.size(); ++l) {
         if (s.broken[l]) continue;

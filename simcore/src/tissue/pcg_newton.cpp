@@ -29,7 +29,7 @@ PcgNewtonSolver::PcgNewtonSolver(const MassSpringTemplate& mesh, const Vec3& gra
         Eigen::SparseMatrix<double> shifted = k0;
         double diag = 0.0;
         for (int i = 0; i < shifted.rows(); ++i) diag = std::max(diag, shifted.coeff(i, i));
-        for (int i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) += 1e-6 * diag;
+        for (int i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) += 1e-2 * diag;
         factor_->llt.compute(shifted);
     }
     heldMask_ = Eigen::VectorXd::Ones(3 * dofCount_);
@@ -60,6 +60,7 @@ void PcgNewtonSolver::smoothNearHeld(MassSpringState& s) const
     for (int sweep = 0; sweep < def_.localSweeps; ++sweep)
         for (int a : nearHeld_) {
             Vec3 f = m.masses[a] * g;
+            if (!s.externalForces.empty()) f += s.externalForces[a];
             Eigen::Matrix3d k = Eigen::Matrix3d::Zero();
             for (int e = adjStart_[a]; e < adjStart_[a + 1]; ++e) {
                 const int l = adjLink_[e];
@@ -186,7 +187,7 @@ void PcgNewtonSolver::applyStiffness(const Eigen::VectorXd& p, Eigen::VectorXd& 
 void PcgNewtonSolver::residual(const MassSpringState& s, Eigen::VectorXd& r) const
 {
     std::vector<Vec3> f;
-    model_.forces(s.positions, s.broken, f);
+    model_.forces(s.positions, s.broken, f, s.externalForces);
     r.resize(3 * dofCount_);
     for (std::size_t a = 0; a < f.size(); ++a)
         if (dof_[a] >= 0) r.segment<3>(3 * dof_[a]) = f[a];
@@ -224,6 +225,14 @@ void PcgNewtonSolver::iterate(MassSpringState& s)
         dir = z + (rzNew / rz) * dir;
         rz = rzNew;
     }
+
+    // Trust radius: where the rest stiffness misses a direction the tangent has (an
+    // untensioned link loaded sideways), the preconditioned step can be huge; no node
+    // moves more than half the shortest link per iteration.
+    double longest = 0.0;
+    for (int a = 0; a < dofCount_; ++a) longest = std::max(longest, p.segment<3>(3 * a).norm());
+    const double radius = 0.5 * model_.shortestRestLength();
+    if (longest > radius) p *= radius / longest;
 
     const std::vector<Vec3> x0 = s.positions;
     double t = 1.0;

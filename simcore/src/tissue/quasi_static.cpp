@@ -44,7 +44,7 @@ void NewtonSolver::iterate(MassSpringState& s)
     const int n = freeDofMap(m, s, dof);
     if (n == 0) return;
     std::vector<Vec3> f;
-    model_.forces(s.positions, s.broken, f);
+    model_.forces(s.positions, s.broken, f, s.externalForces);
     Eigen::VectorXd g(3 * n);  // gradient of the potential = -f
     for (std::size_t i = 0; i < m.nodeCount(); ++i)
         if (dof[i] >= 0) g.segment<3>(3 * dof[i]) = -f[i];
@@ -79,17 +79,23 @@ void NewtonSolver::iterate(MassSpringState& s)
             p.resize(0);
         }
         if (p.size() == 0) p = -g / std::max(diag, 1e-300);
+        // A nearly singular tangent (an untensioned link loaded sideways) gives a huge
+        // step: limit every node's move to half the shortest link, a trust radius.
+        double longest = 0.0;
+        for (int i = 0; i < n; ++i) longest = std::max(longest, p.segment<3>(3 * i).norm());
+        const double radius = 0.5 * model_.shortestRestLength();
+        if (longest > radius) p *= radius / longest;
     }
     // Backtracking: accept when the energy drops (Armijo) or, near convergence where
     // energy differences sink under round-off, when the residual drops.
     const std::vector<Vec3> x0 = s.positions;
-    const double e0 = model_.potentialEnergy(x0, s.broken);
+    const double e0 = model_.potentialEnergy(x0, s.broken, s.externalForces);
     const double r0 = g.norm();
     double t = 1.0;
     for (int k = 0; k < 30; ++k, t *= 0.5) {
         for (std::size_t i = 0; i < m.nodeCount(); ++i)
             if (dof[i] >= 0) s.positions[i] = x0[i] + t * p.segment<3>(3 * dof[i]);
-        const double e1 = model_.potentialEnergy(s.positions, s.broken);
+        const double e1 = model_.potentialEnergy(s.positions, s.broken, s.externalForces);
         if (e1 <= e0 + 1e-4 * t * p.dot(g)) return;
         if (model_.residual(s).norm < r0) return;
     }

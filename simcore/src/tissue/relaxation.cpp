@@ -30,6 +30,7 @@ RelaxationSolver::RelaxationSolver(const MassSpringTemplate& mesh, const Vec3& g
         adjLink_[fill[b]++] = static_cast<int>(l);
     }
     hot_.assign(n, 0);
+    forced_.assign(n, 0);
 }
 
 double RelaxationSolver::alphaBound(const MassSpringState& s) const
@@ -67,10 +68,15 @@ void RelaxationSolver::rebuildOrder(const MassSpringState& s)
     const std::size_t n = m.nodeCount();
     order_.clear();
     level_.assign(n, -1);
-    std::vector<int> seeds;
+    // Sources of deformation: the held (user-displaced) nodes, and the free nodes an
+    // external force acts on (suture, contact): they wake their neighbourhood too.
+    std::vector<int> held, seeds;
     for (std::size_t a = 0; a < n; ++a)
-        if (s.held[a]) seeds.push_back(static_cast<int>(a));
-    // Rest distance to the nearest held node (few held nodes: direct).
+        if (s.held[a]) held.push_back(static_cast<int>(a));
+    seeds = held;
+    for (std::size_t a = 0; a < n; ++a)
+        if (forced_[a]) seeds.push_back(static_cast<int>(a));
+    // Rest distance to the nearest source (few sources: direct).
     auto withinReach = [&](int a) {
         if (!std::isfinite(def_.maxDistance_mm) || seeds.empty()) return true;
         for (int h : seeds)
@@ -85,14 +91,21 @@ void RelaxationSolver::rebuildOrder(const MassSpringState& s)
                 order_.push_back(static_cast<int>(a));
                 level_[a] = 1;
             }
-        for (int h : seeds) level_[h] = 0;
+        for (int h : held) level_[h] = 0;
         return;
     }
+    // Held nodes are level 0; forced free nodes are visited first, at level 1.
     std::deque<int> queue;
-    for (int h : seeds) {
+    for (int h : held) {
         level_[h] = 0;
         queue.push_back(h);
     }
+    for (std::size_t a = 0; a < n; ++a)
+        if (forced_[a]) {
+            level_[a] = 1;
+            order_.push_back(static_cast<int>(a));
+            queue.push_back(static_cast<int>(a));
+        }
     while (!queue.empty()) {
         const int a = queue.front();
         queue.pop_front();
@@ -109,7 +122,16 @@ void RelaxationSolver::rebuildOrder(const MassSpringState& s)
 
 void RelaxationSolver::prepare(MassSpringState& s)
 {
-    if (s.held != cachedHeld_ || s.broken != cachedBroken_ || def_.maxDistance_mm != cachedDistance_
+    model_.checkExternal(s.externalForces);
+    const auto& m = model_.mesh();
+    bool forcedChanged = false;
+    for (std::size_t a = 0; a < m.nodeCount(); ++a) {
+        const auto f = static_cast<std::uint8_t>(!s.externalForces.empty() && !s.constrained(m, a)
+                                                 && s.externalForces[a] != Vec3::Zero());
+        forcedChanged = forcedChanged || f != forced_[a];
+        forced_[a] = f;
+    }
+    if (forcedChanged || s.held != cachedHeld_ || s.broken != cachedBroken_ || def_.maxDistance_mm != cachedDistance_
         || def_.breadthFirst != cachedBfs_) {
         rebuildOrder(s);
         cachedHeld_ = s.held;
@@ -131,7 +153,7 @@ void RelaxationSolver::iterate(MassSpringState& s)
         if (cut) {
             // Propagation: a node moves only when a node one level closer to the
             // displaced nodes carried a force above the cutoff in this sweep.
-            bool fed = false;
+            bool fed = forced_[a] != 0;
             for (int e = adjStart_[a]; e < adjStart_[a + 1] && !fed; ++e) {
                 const int b = adjNode_[e];
                 fed = level_[b] == level_[a] - 1 && hot_[b];
@@ -139,6 +161,7 @@ void RelaxationSolver::iterate(MassSpringState& s)
             if (!fed) continue;
         }
         Vec3 f = m.masses[a] * g;
+        if (!s.externalForces.empty()) f += s.externalForces[a];
         for (int e = adjStart_[a]; e < adjStart_[a + 1]; ++e) {
             const int l = adjLink_[e];
             if (s.broken[l]) continue;

@@ -28,20 +28,29 @@ public:
     int linkNode(std::size_t l, int end) const { return end == 0 ? i_[l] : j_[l]; }
     double restLength(std::size_t l) const { return l0_[l]; }
     double linkK0(std::size_t l) const { return k_[l]; }  // k0 x linkScale, g/s^2
+    // Shortest rest length over the links, mm (infinity without links): the solvers'
+    // trust radius for one step of a node where the tangent is singular.
+    double shortestRestLength() const { return shortest_; }
 
     // Tension of link l at length len (mm).
     LinkTension tension(std::size_t l, double len) const;
 
-    // f = sum of link forces + m g on every node (constrained nodes included, so
-    // their entries are the reactions). Broken links are skipped. uN.
-    void forces(const std::vector<Vec3>& x, const std::vector<std::uint8_t>& broken, std::vector<Vec3>& f) const;
-    // Elastic energy of the links plus gravitational potential -sum m g.x, g·mm^2/s^2 (= 1 nJ).
-    double potentialEnergy(const std::vector<Vec3>& x, const std::vector<std::uint8_t>& broken) const;
+    // f = sum of link forces + m g + external on every node (constrained nodes
+    // included, so their entries are the reactions). Broken links are skipped. uN.
+    // external: per-node external forces (MassSpringState::externalForces), empty = none;
+    // any other size than nodeCount() throws DefinitionError.
+    void forces(const std::vector<Vec3>& x, const std::vector<std::uint8_t>& broken, std::vector<Vec3>& f,
+                const std::vector<Vec3>& external = {}) const;
+    // Elastic energy of the links plus the potential of gravity and of the external
+    // forces, -sum (m g + f_ext).x, g·mm^2/s^2 (= 1 nJ). Its gradient is -forces().
+    double potentialEnergy(const std::vector<Vec3>& x, const std::vector<std::uint8_t>& broken,
+                           const std::vector<Vec3>& external = {}) const;
     double elasticEnergy(const std::vector<Vec3>& x, const std::vector<std::uint8_t>& broken) const;
     double kineticEnergy(const std::vector<Vec3>& v) const;
 
-    // Residual of equation (2) on the free nodes: ||sum f|| and the force scale
-    // ||sum |link force| + |m g| || it is measured against (relative residual = r / scale).
+    // Residual of equation (2) on the free nodes (external forces included): ||sum f||
+    // and the force scale ||sum |link force| + |m g| + |f_ext| || it is measured
+    // against (relative residual = r / scale).
     struct Residual {
         double norm = 0.0;
         double scale = 0.0;
@@ -66,12 +75,17 @@ public:
     // appends the events. Returns the number of links torn.
     int updateStrainEvents(MassSpringState& s, std::vector<TissueEvent>& events) const;
 
+    // Throws DefinitionError("MassSpringState.externalForces", ...) unless external is
+    // empty or has one finite entry per node.
+    void checkExternal(const std::vector<Vec3>& external) const;
+
 private:
     const MassSpringTemplate* mesh_;
     Vec3 gravity_;
     std::vector<int> i_, j_;
     std::vector<double> l0_, k_, b_;
     std::vector<double> damage_, failure_;
+    double shortest_ = 0.0;
 };
 
 // dof[node] = running index for nodes that are neither fixed nor held, else -1.

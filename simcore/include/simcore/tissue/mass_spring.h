@@ -62,6 +62,13 @@ struct MassSpringState {
     // Per link: 1 while the link is above its law's damageStrain; the over-strain
     // event is reported when this flips from 0 to 1.
     std::vector<std::uint8_t> overStrained;
+    // Per node: external force (suture, contact, tool pressure), uN. Empty means none
+    // (restState() leaves it empty); otherwise exactly one entry per node. Constant over
+    // a step: every solver adds it to the node forces, and the potential energy gets
+    // -sum f_ext . x so line searches and energy guards stay consistent. Ignored on
+    // fixed and held nodes (their positions are prescribed; the entry only shows up in
+    // their reaction).
+    std::vector<Vec3> externalForces;
 
     bool constrained(const MassSpringTemplate& mesh, std::size_t node) const
     {
@@ -69,7 +76,8 @@ struct MassSpringState {
     }
 };
 
-// Instance state at rest, zero velocity, nothing held or broken.
+// Instance state at rest, zero velocity, nothing held or broken, no external force
+// (externalForces empty).
 MassSpringState restState(const MassSpringTemplate& mesh);
 
 // Refuses degenerate meshes with a DefinitionError naming the first bad element:

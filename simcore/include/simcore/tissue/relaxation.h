@@ -3,7 +3,9 @@
 // breadth-first order from the user-displaced (held) nodes takes x <- x + alpha f,
 // with alpha from a stability bound, deformation limited to a distance from the
 // displaced nodes and propagation cut off where forces fall below a threshold.
-// Nodes outside the region are asleep: they cost nothing.
+// Nodes outside the region are asleep: they cost nothing. Free nodes with an external
+// force (MassSpringState::externalForces) are sources like the held nodes: they are
+// visited first and wake the nodes around them.
 #include <simcore/tissue/quasi_static.h>
 
 #include <limits>
@@ -43,6 +45,7 @@ private:
     std::vector<int> order_;                         // free nodes to visit, BFS order
     std::vector<int> level_;                         // BFS level per node (-1: not reached)
     std::vector<std::uint8_t> hot_;                  // passed the sweep on (this sweep)
+    std::vector<std::uint8_t> forced_;               // free node with a non-zero external force
     std::vector<std::uint8_t> cachedHeld_, cachedBroken_;
     double cachedDistance_ = -1.0;
     bool cachedBfs_ = true;
