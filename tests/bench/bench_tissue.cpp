@@ -205,7 +205,10 @@ int run(const BenchArgs& args)
     QStringList a = args.args;
     const bool quick = a.removeAll(QStringLiteral("--quick")) > 0;
     const bool noCache = a.removeAll(QStringLiteral("--no-cache")) > 0;
-    int localSweeps = -1;
+    // Quick exploration of the default solver's settings: its tracking rows only.
+    const bool pcgOnly = a.removeAll(QStringLiteral("--pcg-only")) > 0;
+    int localSweeps = -1, cgIterations = -1;
+    QString preconditioner;
     QList<int> sizesOption;
     QList<double> deltasOption;
     QString plotPath, cacheDir = QDir::temp().filePath(QStringLiteral("microsim-bench-cache"));
@@ -213,6 +216,8 @@ int run(const BenchArgs& args)
         if (a[i] == QLatin1String("--plot") && i + 1 < a.size()) plotPath = a[++i];
         else if (a[i] == QLatin1String("--cache") && i + 1 < a.size()) cacheDir = a[++i];
         else if (a[i] == QLatin1String("--local-sweeps") && i + 1 < a.size()) localSweeps = a[++i].toInt();
+        else if (a[i] == QLatin1String("--cg-iterations") && i + 1 < a.size()) cgIterations = a[++i].toInt();
+        else if (a[i] == QLatin1String("--preconditioner") && i + 1 < a.size()) preconditioner = a[++i];
         else if (a[i] == QLatin1String("--deltas") && i + 1 < a.size()) {
             for (const QString& v : a[++i].split(QLatin1Char(','))) deltasOption.append(v.toDouble());
         } else if (a[i] == QLatin1String("--sizes") && i + 1 < a.size()) {
@@ -220,7 +225,7 @@ int run(const BenchArgs& args)
         }
         else {
             std::fprintf(stderr, "bench tissue: unknown option '%s'\n"
-                                 "usage: microsim-cli bench tissue [--json] [--quick] [--plot FILE.svg] [--cache DIR | --no-cache] [--sizes 1000,3000,...] [--deltas 0.2,1] [--local-sweeps N]\n",
+                                 "usage: microsim-cli bench tissue [--json] [--quick] [--plot FILE.svg] [--cache DIR | --no-cache] [--sizes 1000,3000,...] [--deltas 0.2,1] [--local-sweeps N] [--cg-iterations N] [--preconditioner cholesky|ic] [--pcg-only]\n",
                          qPrintable(a[i]));
             return 2;
         }
@@ -255,6 +260,9 @@ int run(const BenchArgs& args)
                 const auto t0 = Clock::now();
                 pcg = std::make_unique<simcore::PcgNewtonSolver>(sc.vessel.mesh, kGravity);
                 if (localSweeps >= 0) pcg->def().localSweeps = localSweeps;
+                if (cgIterations > 0) pcg->def().cgIterations = cgIterations;
+                if (preconditioner == QLatin1String("ic")) pcg->def().preconditioner = simcore::PcgPreconditioner::IncompleteCholesky;
+                else if (preconditioner == QLatin1String("cholesky")) pcg->def().preconditioner = simcore::PcgPreconditioner::RestCholesky;
                 pcgPtr = pcg.get();
                 err << "tissue: newton-pcg factor " << msSince(t0) << " ms, " << pcg->factorNonZeros() << " nonzeros" << Qt::endl;
                 relax = std::make_unique<simcore::RelaxationSolver>(sc.vessel.mesh, kGravity);
@@ -262,6 +270,15 @@ int run(const BenchArgs& args)
             }
             // The paper's relaxation at its best: alpha searched per mesh, distance
             // limit and force cutoff per budget (tuned at delta = 0.2 R, reused at 1 R).
+            if (pcgOnly) {
+                for (double budget : budgets) {
+                    const Tracking tp = track(sc, refs, *pcgPtr, budget);
+                    err << "tissue: " << sc.nodes() << " nodes delta " << delta << " budget " << budget << " ms: newton-pcg mean "
+                        << tp.meanError << " worst " << tp.worstError << " iterations/frame " << tp.meanIterations
+                        << " frame ms " << tp.meanFrameMs << " worst frame ms " << tp.worstFrameMs << Qt::endl;
+                }
+                continue;
+            }
             if (delta == deltas.first()) {
                 RelaxParams best;
                 double bestErr = 1e300;
@@ -307,6 +324,7 @@ int run(const BenchArgs& args)
                                             {"max_distance_mm", std::isfinite(tuned[b].maxDistance) ? QJsonValue(tuned[b].maxDistance) : QJsonValue()},
                                             {"force_cutoff_uN", tuned[b].cutoff}, {"breadth_first", true}}));
                 rows.append(row(kDefaultSolver, tp, QJsonObject{{"cg_iterations", pcgPtr->def().cgIterations},
+                                                                {"preconditioner", pcgPtr->def().preconditioner == simcore::PcgPreconditioner::IncompleteCholesky ? "incomplete-cholesky" : "rest-cholesky"},
                                                                 {"predictor", pcgPtr->def().predictor},
                                                                 {"local_sweeps", pcgPtr->def().localSweeps},
                                                                 {"local_depth", pcgPtr->def().localDepth}}));

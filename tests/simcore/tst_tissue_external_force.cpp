@@ -229,7 +229,7 @@ void TstTissueExternalForce::vesselPullMatchesNewtonDirect_data()
     QTest::newRow("newton-pcg, held too") << "newton-pcg" << true << 60 << 1e-8;
     QTest::newRow("relaxation") << "relaxation" << false << 20000 << 1e-3;
     QTest::newRow("relaxation, held too") << "relaxation" << true << 20000 << 1e-3;
-    QTest::newRow("implicit-euler") << "implicit-euler" << false << 400 << 1e-8;
+    QTest::newRow("implicit-euler") << "implicit-euler" << false << 40 << 1e-8;
 }
 
 void TstTissueExternalForce::vesselPullMatchesNewtonDirect()
@@ -254,10 +254,11 @@ void TstTissueExternalForce::vesselPullMatchesNewtonDirect()
 
     MassSpringState s = pulledState(p, kPull_uN);
     if (solver == "implicit-euler") {
-        // Heavily damped dynamics with a long step settle on the static equilibrium.
+        // Implicit Euler with a step far beyond the slowest period (M + hC + h^2 K ~ h^2 K)
+        // settles on the static equilibrium in a few steps.
         DynamicsDef def;
         def.integrator = Integrator::ImplicitEuler;
-        def.dt_s = 0.05;
+        def.dt_s = 1.0;
         def.gravity_mm_per_s2 = kGravity;
         def.newtonIterations = 20;
         DynamicsSolver dyn(mesh, def);

@@ -1,5 +1,6 @@
 #include <simcore/tissue/pcg_newton.h>
 
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
@@ -12,17 +13,20 @@ namespace simcore {
 // stalled near 1e-6 of delta).
 struct PcgNewtonSolver::Factor {
     Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt;
+    Eigen::SparseMatrix<double> k0;  // rest stiffness over the non-fixed dofs (lower and upper)
+    Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>> ic;
     Eigen::VectorXd solve(const Eigen::VectorXd& r) const { return llt.solve(r); }
 };
 
 PcgNewtonSolver::PcgNewtonSolver(const MassSpringTemplate& mesh, const Vec3& gravity, const PcgNewtonDef& def)
-    : QuasiStaticSolver(mesh, gravity), def_(def), factor_(std::make_unique<Factor>())
+    : QuasiStaticSolver(mesh, gravity), def_(def), factor_(std::make_unique<Factor>()), adj_(buildNodeAdjacency(mesh))
 {
     // Rest stiffness over every non-fixed node: the links' axial springs only
     // (no prestress at rest), positive definite once the clamps remove rigid motion.
     MassSpringState rest = restState(mesh);
     dofCount_ = freeDofMap(mesh, rest, dof_);
     const Eigen::SparseMatrix<double> k0 = model_.stiffness(rest.positions, rest.broken, dof_, dofCount_, true);
+    factor_->k0 = k0;
     factor_->llt.compute(k0);
     if (factor_->llt.info() != Eigen::Success) {
         // A mesh with a floating part (no clamp): regularise with a small mass-like shift.
@@ -34,23 +38,6 @@ PcgNewtonSolver::PcgNewtonSolver(const MassSpringTemplate& mesh, const Vec3& gra
     }
     heldMask_ = Eigen::VectorXd::Ones(3 * dofCount_);
     lastX_ = mesh.restPositions;
-    const std::size_t n = mesh.nodeCount();
-    adjStart_.assign(n + 1, 0);
-    for (const auto& l : mesh.links) {
-        ++adjStart_[l[0] + 1];
-        ++adjStart_[l[1] + 1];
-    }
-    for (std::size_t a = 0; a < n; ++a) adjStart_[a + 1] += adjStart_[a];
-    adjNode_.resize(adjStart_[n]);
-    adjLink_.resize(adjStart_[n]);
-    std::vector<int> fill(adjStart_.begin(), adjStart_.end() - 1);
-    for (std::size_t l = 0; l < mesh.linkCount(); ++l) {
-        const int a = mesh.links[l][0], b = mesh.links[l][1];
-        adjNode_[fill[a]] = b;
-        adjLink_[fill[a]++] = static_cast<int>(l);
-        adjNode_[fill[b]] = a;
-        adjLink_[fill[b]++] = static_cast<int>(l);
-    }
 }
 
 void PcgNewtonSolver::smoothNearHeld(MassSpringState& s) const
@@ -62,10 +49,10 @@ void PcgNewtonSolver::smoothNearHeld(MassSpringState& s) const
             Vec3 f = m.masses[a] * g;
             if (!s.externalForces.empty()) f += s.externalForces[a];
             Eigen::Matrix3d k = Eigen::Matrix3d::Zero();
-            for (int e = adjStart_[a]; e < adjStart_[a + 1]; ++e) {
-                const int l = adjLink_[e];
+            for (int e = adj_.begin(a); e < adj_.end(a); ++e) {
+                const int l = adj_.link[e];
                 if (s.broken[l]) continue;
-                const Vec3 d = s.positions[adjNode_[e]] - s.positions[a];
+                const Vec3 d = s.positions[adj_.node[e]] - s.positions[a];
                 const double len = d.norm();
                 const LinkTension t = model_.tension(l, len);
                 const Vec3 u = d / len;
@@ -87,12 +74,12 @@ long PcgNewtonSolver::factorNonZeros() const
 void PcgNewtonSolver::prepare(MassSpringState& s)
 {
     if (def_.predictor) predict(s);
-    else if (s.held != cachedHeld_) updateConstraints(s);
+    else if (s.held != cachedHeld_ || def_.preconditioner != cachedPreconditioner_) updateConstraints(s);
 }
 
 void PcgNewtonSolver::predict(MassSpringState& s)
 {
-    if (s.held != cachedHeld_) updateConstraints(s);
+    if (s.held != cachedHeld_ || def_.preconditioner != cachedPreconditioner_) updateConstraints(s);
     if (heldDofs_.empty() || lastX_.size() != s.positions.size()) return;
     Eigen::VectorXd du(heldDofs_.size());
     for (std::size_t a = 0, k = 0; a < s.held.size(); ++a)
@@ -110,6 +97,7 @@ void PcgNewtonSolver::predict(MassSpringState& s)
 void PcgNewtonSolver::updateConstraints(const MassSpringState& s)
 {
     cachedHeld_ = s.held;
+    cachedPreconditioner_ = def_.preconditioner;
     // Breadth-first from the held nodes, localDepth links deep.
     {
         const auto& m = model_.mesh();
@@ -123,8 +111,8 @@ void PcgNewtonSolver::updateConstraints(const MassSpringState& s)
         for (int depth = 1; depth <= def_.localDepth && !frontier.empty(); ++depth) {
             std::vector<int> next;
             for (int a : frontier)
-                for (int e = adjStart_[a]; e < adjStart_[a + 1]; ++e) {
-                    const int b = adjNode_[e];
+                for (int e = adj_.begin(a); e < adj_.end(a); ++e) {
+                    const int b = adj_.node[e];
                     if (level[b] >= 0 || m.fixed[b] || s.held[b]) continue;
                     level[b] = depth;
                     next.push_back(b);
@@ -144,6 +132,16 @@ void PcgNewtonSolver::updateConstraints(const MassSpringState& s)
                 heldDofs_.push_back(3 * dof_[a] + r);
                 heldMask_[3 * dof_[a] + r] = 0.0;
             }
+    if (def_.preconditioner == PcgPreconditioner::IncompleteCholesky) {
+        // Held dofs leave the system: their rows and columns become the identity.
+        Eigen::SparseMatrix<double> k = factor_->k0;
+        for (int col = 0; col < k.outerSize(); ++col)
+            for (Eigen::SparseMatrix<double>::InnerIterator it(k, col); it; ++it)
+                if (heldMask_[it.row()] == 0.0 || heldMask_[col] == 0.0)
+                    it.valueRef() = it.row() == col ? 1.0 : 0.0;
+        k.prune(0.0);
+        factor_->ic.compute(k);
+    }
     const int c = static_cast<int>(heldDofs_.size());
     if (c == 0) {
         w_.resize(0, 0);
@@ -159,6 +157,11 @@ void PcgNewtonSolver::updateConstraints(const MassSpringState& s)
 
 void PcgNewtonSolver::applyPreconditioner(const Eigen::VectorXd& r, Eigen::VectorXd& z) const
 {
+    if (def_.preconditioner == PcgPreconditioner::IncompleteCholesky) {
+        z = factor_->ic.solve(r);
+        z.array() *= heldMask_.array();
+        return;
+    }
     z = factor_->solve(r);
     if (!heldDofs_.empty()) {
         Eigen::VectorXd zh(heldDofs_.size());

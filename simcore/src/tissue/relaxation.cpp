@@ -9,26 +9,9 @@
 namespace simcore {
 
 RelaxationSolver::RelaxationSolver(const MassSpringTemplate& mesh, const Vec3& gravity, const RelaxationDef& def)
-    : QuasiStaticSolver(mesh, gravity), def_(def)
+    : QuasiStaticSolver(mesh, gravity), def_(def), adj_(buildNodeAdjacency(mesh))
 {
     const std::size_t n = mesh.nodeCount();
-    std::vector<int> count(n + 1, 0);
-    for (const auto& l : mesh.links) {
-        ++count[l[0] + 1];
-        ++count[l[1] + 1];
-    }
-    for (std::size_t a = 0; a < n; ++a) count[a + 1] += count[a];
-    adjStart_ = count;
-    adjNode_.resize(count[n]);
-    adjLink_.resize(count[n]);
-    std::vector<int> fill(count.begin(), count.end() - 1);
-    for (std::size_t l = 0; l < mesh.linkCount(); ++l) {
-        const int a = mesh.links[l][0], b = mesh.links[l][1];
-        adjNode_[fill[a]] = b;
-        adjLink_[fill[a]++] = static_cast<int>(l);
-        adjNode_[fill[b]] = a;
-        adjLink_[fill[b]++] = static_cast<int>(l);
-    }
     hot_.assign(n, 0);
     forced_.assign(n, 0);
 }
@@ -109,9 +92,9 @@ void RelaxationSolver::rebuildOrder(const MassSpringState& s)
     while (!queue.empty()) {
         const int a = queue.front();
         queue.pop_front();
-        for (int e = adjStart_[a]; e < adjStart_[a + 1]; ++e) {
-            const int b = adjNode_[e];
-            if (s.broken[adjLink_[e]] || level_[b] >= 0) continue;
+        for (int e = adj_.begin(a); e < adj_.end(a); ++e) {
+            const int b = adj_.node[e];
+            if (s.broken[adj_.link[e]] || level_[b] >= 0) continue;
             if (m.fixed[b] || s.held[b] || !withinReach(b)) continue;
             level_[b] = level_[a] + 1;
             order_.push_back(b);
@@ -154,18 +137,18 @@ void RelaxationSolver::iterate(MassSpringState& s)
             // Propagation: a node moves only when a node one level closer to the
             // displaced nodes carried a force above the cutoff in this sweep.
             bool fed = forced_[a] != 0;
-            for (int e = adjStart_[a]; e < adjStart_[a + 1] && !fed; ++e) {
-                const int b = adjNode_[e];
+            for (int e = adj_.begin(a); e < adj_.end(a) && !fed; ++e) {
+                const int b = adj_.node[e];
                 fed = level_[b] == level_[a] - 1 && hot_[b];
             }
             if (!fed) continue;
         }
         Vec3 f = m.masses[a] * g;
         if (!s.externalForces.empty()) f += s.externalForces[a];
-        for (int e = adjStart_[a]; e < adjStart_[a + 1]; ++e) {
-            const int l = adjLink_[e];
+        for (int e = adj_.begin(a); e < adj_.end(a); ++e) {
+            const int l = adj_.link[e];
             if (s.broken[l]) continue;
-            const Vec3 d = x[adjNode_[e]] - x[a];
+            const Vec3 d = x[adj_.node[e]] - x[a];
             const double len = d.norm();
             f += (model_.tension(l, len).tension / len) * d;
         }

@@ -7,6 +7,7 @@
 // Each frame starts with a predictor: the free nodes take the rest-stiffness response
 // W S^-1 du to the held nodes' motion du since the previous frame (O(nodes x held),
 // no solve), then Newton corrects the nonlinearity.
+#include <simcore/tissue/node_adjacency.h>
 #include <simcore/tissue/quasi_static.h>
 
 #include <Eigen/Dense>
@@ -14,7 +15,20 @@
 
 namespace simcore {
 
+// Preconditioner of the conjugate-gradient steps.
+enum class PcgPreconditioner : std::uint8_t {
+    // Exact inverse of the rest stiffness restricted to the free nodes (the Cholesky
+    // factor plus the Woodbury elimination of held nodes): few iterations, but one
+    // application costs a triangular solve pair over the whole factor.
+    RestCholesky,
+    // Incomplete Cholesky (Eigen's, AMD ordering) of the rest stiffness over the free
+    // nodes, rebuilt when the held set changes: a fraction of the cost per
+    // application; the exact predictor still takes the global rest response.
+    IncompleteCholesky,
+};
+
 struct PcgNewtonDef {
+    PcgPreconditioner preconditioner = PcgPreconditioner::RestCholesky;
     // 2 measured best in the tracking benchmark: 1 (one preconditioner application
     // with an exact step length) fits tight budgets more often but converges linearly.
     int cgIterations = 2;          // conjugate-gradient iterations per Newton iteration at most
@@ -59,10 +73,11 @@ private:
     Eigen::MatrixXd w_;                    // K0^-1 E
     Eigen::LLT<Eigen::MatrixXd> capacitance_;  // E^T K0^-1 E
     std::vector<std::uint8_t> cachedHeld_;
+    PcgPreconditioner cachedPreconditioner_ = PcgPreconditioner::RestCholesky;
     std::vector<Eigen::Matrix3d> blocks_;
     Eigen::VectorXd heldMask_;             // 0 on held dofs, 1 elsewhere
     std::vector<Vec3> lastX_;              // positions when the solver last finished
-    std::vector<int> adjStart_, adjNode_, adjLink_;  // CSR node -> (neighbour, link)
+    NodeAdjacency adj_;
     std::vector<int> nearHeld_;            // free nodes within localDepth links of a held node
 };
 

@@ -6,6 +6,7 @@
 // Nodes outside the region are asleep: they cost nothing. Free nodes with an external
 // force (MassSpringState::externalForces) are sources like the held nodes: they are
 // visited first and wake the nodes around them.
+#include <simcore/tissue/node_adjacency.h>
 #include <simcore/tissue/quasi_static.h>
 
 #include <limits>
@@ -41,7 +42,7 @@ private:
 
     RelaxationDef def_;
     double alpha_ = 0.0;
-    std::vector<int> adjStart_, adjNode_, adjLink_;  // CSR node -> (neighbour, link)
+    NodeAdjacency adj_;
     std::vector<int> order_;                         // free nodes to visit, BFS order
     std::vector<int> level_;                         // BFS level per node (-1: not reached)
     std::vector<std::uint8_t> hot_;                  // passed the sweep on (this sweep)
