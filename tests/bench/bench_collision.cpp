@@ -1,4 +1,5 @@
-// `microsim-cli bench collision [--json] [--steps N] [--brute-every N] [--variant 3k|10k|all]`
+// `microsim-cli bench collision [--json] [--steps N] [--brute-every N] [--variant 3k|10k|all]
+//  [--engines fcl-aabb,fcl-obbrss,brute-force]` (microsim always runs)
 //
 // Per step of a deforming two-vessel scene: refit time, each query's time and the
 // total, for the microsim sphere trees, FCL 0.7 (AABB and OBBRSS BVHs) and brute
@@ -13,6 +14,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QStringList>
 #include <QTextStream>
 
 #include <algorithm>
@@ -58,7 +60,8 @@ struct VariantResult {
     int borderline = 0;  // FCL counts that differ only within kBand of the reach
 };
 
-VariantResult runVariant(const QString& name, const SceneSize& size, int steps, int bruteEvery, QTextStream& err)
+VariantResult runVariant(const QString& name, const SceneSize& size, int steps, int bruteEvery, const QStringList& engines,
+                         QTextStream& err)
 {
     VariantResult out;
     out.name = name;
@@ -68,9 +71,10 @@ VariantResult runVariant(const QString& name, const SceneSize& size, int steps, 
     out.threadSegments = size.threadSegments;
     out.forcepsTriangles = static_cast<int>(scene.forcepsTriangles.size());
     out.engines.push_back({makeMicrosimEngine(scene), 1, {}, {}, {}, {}, 0});
-    out.engines.push_back({makeFclAabbEngine(scene), 1, {}, {}, {}, {}, 0});
-    out.engines.push_back({makeFclObbrssEngine(scene), 1, {}, {}, {}, {}, 0});
-    out.engines.push_back({makeBruteForceEngine(scene), bruteEvery, {}, {}, {}, {}, 0});
+    if (engines.contains(QLatin1String("fcl-aabb"))) out.engines.push_back({makeFclAabbEngine(scene), 1, {}, {}, {}, {}, 0});
+    if (engines.contains(QLatin1String("fcl-obbrss"))) out.engines.push_back({makeFclObbrssEngine(scene), 1, {}, {}, {}, {}, 0});
+    if (engines.contains(QLatin1String("brute-force")))
+        out.engines.push_back({makeBruteForceEngine(scene), bruteEvery, {}, {}, {}, {}, 0});
 
     using clock = std::chrono::steady_clock;
     for (int k = 0; k < steps; ++k) {
@@ -129,6 +133,9 @@ int run(const BenchArgs& args)
 {
     int steps = 200, bruteEvery = 50;
     QString variant = QStringLiteral("all");
+    // microsim always runs: it is the reference the others are checked against.
+    QStringList engines{QStringLiteral("microsim"), QStringLiteral("fcl-aabb"), QStringLiteral("fcl-obbrss"),
+                        QStringLiteral("brute-force")};
     QTextStream err(stderr);
     for (int i = 0; i < args.args.size(); ++i) {
         const QString& a = args.args[i];
@@ -136,8 +143,9 @@ int run(const BenchArgs& args)
         if (a == QLatin1String("--steps") && hasValue) steps = args.args[++i].toInt();
         else if (a == QLatin1String("--brute-every") && hasValue) bruteEvery = args.args[++i].toInt();
         else if (a == QLatin1String("--variant") && hasValue) variant = args.args[++i];
+        else if (a == QLatin1String("--engines") && hasValue) engines = args.args[++i].split(QLatin1Char(','));
         else {
-            err << "usage: microsim-cli bench collision [--json] [--steps N] [--brute-every N] [--variant 3k|10k|all]\n";
+            err << "usage: microsim-cli bench collision [--json] [--steps N] [--brute-every N] [--variant 3k|10k|all] [--engines fcl-aabb,fcl-obbrss,brute-force]\n";
             return 2;
         }
     }
@@ -147,12 +155,11 @@ int run(const BenchArgs& args)
     }
 
     std::vector<VariantResult> results;
-    if (variant != QLatin1String("10k")) results.push_back(runVariant(QStringLiteral("3k"), SceneSize{}, steps, bruteEvery, err));
+    if (variant != QLatin1String("10k")) results.push_back(runVariant(QStringLiteral("3k"), SceneSize{}, steps, bruteEvery, engines, err));
     if (variant != QLatin1String("3k")) {
         SceneSize big;
-        big.rings = 105;
-        big.nodesPerRing = 48;
-        results.push_back(runVariant(QStringLiteral("10k"), big, steps, bruteEvery, err));
+        big.vesselNodes = 10000;
+        results.push_back(runVariant(QStringLiteral("10k"), big, steps, bruteEvery, engines, err));
     }
     int mismatches = 0;
     for (const auto& v : results) mismatches += v.mismatches;

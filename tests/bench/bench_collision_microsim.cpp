@@ -34,13 +34,22 @@ SphereTreeDef threadTreeDef()
     return d;
 }
 
+// Tool faces are few and long (3 mm jaw boxes): one per leaf, so that the exact
+// face distance prunes the descent (queries.cpp, leafReaches).
+SphereTreeDef toolTreeDef()
+{
+    SphereTreeDef d;
+    d.leafSize = 1;
+    return d;
+}
+
 class MicrosimEngine final : public Engine {
 public:
     explicit MicrosimEngine(const Scene& s)
         : vesselA_(trianglePrimitives(s.vesselTriangles), s.posA, vesselTreeDef()), vesselB_(trianglePrimitives(s.vesselTriangles), s.posB, vesselTreeDef()),
           thread_(polylineCapsules(static_cast<int>(s.thread.size()), Scene::threadRadius), s.thread, threadTreeDef()),
-          forceps0_(trianglePrimitives(s.forcepsTriangles), s.forceps[0]),
-          forceps1_(trianglePrimitives(s.forcepsTriangles), s.forceps[1])
+          forceps0_(trianglePrimitives(s.forcepsTriangles), s.forceps[0], toolTreeDef()),
+          forceps1_(trianglePrimitives(s.forcepsTriangles), s.forceps[1], toolTreeDef())
     {
     }
     const char* name() const override { return "microsim"; }
@@ -54,8 +63,12 @@ public:
         long n = 0;
         switch (phase) {
         case Refit:
-            vesselA_.update(s.posA);
-            vesselB_.update(s.posB);
+            // Vessels: only the nodes the step moved (the thread slides and the tools
+            // move rigidly, so all their nodes move).
+            vesselA_.update(s.posA, s.movedA);
+            vesselB_.update(s.posB, s.movedB);
+            motion_[0] = maxDisplacement(s.prevA, s.posA, s.movedA);
+            motion_[1] = maxDisplacement(s.prevB, s.posB, s.movedB);
             thread_.update(s.thread);
             forceps0_.update(s.forceps[0]);
             forceps1_.update(s.forceps[1]);
@@ -74,8 +87,8 @@ public:
             sweptHits_.clear();
             for (std::size_t i = 0; i + 1 < s.needle.size(); ++i)
                 for (int v = 0; v < 2; ++v)
-                    querySweptSegment(*vessels[v], vprev[v], vpos[v], s.prevNeedle[i + 1], s.prevNeedle[i], s.needle[i + 1],
-                                      s.needle[i], sweptHits_);
+                    querySweptSegment(*vessels[v], vprev[v], vpos[v], motion_[v], s.prevNeedle[i + 1], s.prevNeedle[i],
+                                      s.needle[i + 1], s.needle[i], sweptHits_);
             return static_cast<long>(sweptHits_.size());
         case ThreadSelf:
             pairHits_.clear();
@@ -143,6 +156,7 @@ public:
 private:
     SphereTree vesselA_, vesselB_, thread_, forceps0_, forceps1_;
     std::unique_ptr<SphereTree> grownThread_;
+    double motion_[2] = {0, 0};  // mm, each vessel's largest node displacement this step
     std::vector<PrimitiveHit> sphereHits_;
     std::vector<SegmentHit> segmentHits_;
     std::vector<SweptHit> sweptHits_;

@@ -1,9 +1,16 @@
 #pragma once
-// The collision benchmark's stand-in for the end-to-end-1mm scene (which does not
-// exist yet): two vessel ends facing each other across x = 0, deformed every step
-// by a smooth moving grab-like displacement field, a thread spiralling through
-// both walls and back across itself, a 3/8-circle needle swinging its tip through
-// the wall of vessel a, and two forceps prodding the vessels' tops.
+// The collision benchmark's stand-in for the end-to-end-1mm scene (not in the
+// tree yet), built from the same parts the scene will use: two 1 mm artery ends
+// from simcore::vesselPreset / buildVessel along x with their cut ends 0.1 mm
+// either side of x = 0; a 10-0 thread of 200 segments through the top wall of
+// each end; two forceps from simcore::toolParts (default forceps). Over the
+// benchmark's 0.2 s, forceps 0 grasps the top of vessel a's cut end, pulls it,
+// holds it (hand tremor) and releases it, the wall relaxing back and then lying
+// still; forceps 1 holds the thread's tail and pulls the thread through both
+// stitches at 2 mm/s, its tension tugging the wall of vessel b at the exit hole;
+// a needle swings its tip through vessel a's wall. Each step lists the vessel
+// nodes that really moved (compact-support deformation fields, as a relaxation
+// solver with a region cut-off produces), so partial refits are measured honestly.
 #include <simcore/math/vec.h>
 
 #include <array>
@@ -16,17 +23,16 @@ using simcore::Vec3;
 using Tri = std::array<std::int32_t, 3>;
 
 struct SceneSize {
-    int rings = 63;         // per hull; 2 * rings * nodesPerRing nodes per vessel
-    int nodesPerRing = 24;
-    int threadSegments = 100;
+    int vesselNodes = 3000;  // passed to simcore::vesselPreset (approximate node count per vessel)
+    int threadSegments = 200;
     int needleSegments = 8;
-    int jawSections = 20;   // 8 triangles per section per jaw, two jaws per forceps
 };
 
 struct Scene {
     explicit Scene(const SceneSize& size);
     // Moves everything to step k's shapes (k = 0 is the first step); keeps the
-    // previous step's vessel and needle positions for the swept queries.
+    // previous step's vessel and needle positions for the swept queries, and lists
+    // the vessel nodes whose positions changed.
     void advance(int k);
 
     static constexpr double dt = 1e-3;           // s, one simulation step
@@ -37,12 +43,18 @@ struct Scene {
     std::vector<Tri> vesselTriangles;            // shared by both vessels (same layout)
     std::vector<Vec3> restA, restB;              // mm
     std::vector<Vec3> posA, posB, prevA, prevB;  // mm
-    std::vector<Vec3> thread;                    // threadSegments + 1 nodes, mm
+    std::vector<std::int32_t> movedA, movedB;    // nodes whose position changed in the last advance()
+    std::vector<Vec3> thread;                    // threadSegments + 1 nodes, mm (all move every step)
     std::vector<Vec3> needle, prevNeedle;        // needleSegments + 1 nodes, tip first, mm
-    std::vector<Tri> forcepsTriangles;
-    std::vector<Vec3> forcepsRest;               // tip at the origin, jaws along +x
+    std::vector<Tri> forcepsTriangles;           // upper jaw, lower jaw, shaft (simcore::toolParts)
+    std::vector<Vec3> forcepsRest;               // tool frame, mm
     std::array<std::vector<Vec3>, 2> forceps;    // world positions, mm
     std::array<Vec3, 2> tip;                     // forceps tips, mm
+
+    // The thread's fixed path (it slides along it): arc length -> point, mm.
+    std::vector<double> pathS;
+    std::vector<Vec3> pathX;
+    Vec3 pathPoint(double s) const;
 };
 
 }  // namespace microsim::bench::collision

@@ -19,6 +19,7 @@ private slots:
     void onlyNamedPairsAreTested();
     void broadPhaseSkipsDistantPairs();
     void continuousPairReportsEntry();
+    void movedNodeListsGiveTheSameContacts();
     void badTablesAreRefused();
 };
 
@@ -163,6 +164,64 @@ void TstCollisionWorld::continuousPairReportsEntry()
     // The tip's entry: where the edge 0 first touches, at the tip (0.03 mm of 0.2 mm).
     QCOMPARE(c.primitiveA[0], 0);
     QVERIFY(std::abs(c.timeOfImpact[0] - 0.15) < 0.01);
+}
+
+void TstCollisionWorld::movedNodeListsGiveTheSameContacts()
+{
+    // Two worlds over the same scene, one told the whole positions every step, one
+    // only the nodes that moved (a local grab on the vessel, the needle pushed
+    // through its wall, the thread sliding): the contacts agree field for field.
+    VesselDef d;
+    d.wallThickness_mm = 0.1;
+    const BuiltVessel v = buildVessel(d);
+    const auto& rest = v.mesh.restPositions;
+    std::vector<Vec3> vessel = rest;
+    std::vector<Vec3> needle{{-0.4, 0.013, 0.56}, {-0.4, 0.013, 0.61}, {-0.4, 0.013, 0.66}, {-0.4, 0.013, 0.71}};
+    std::vector<Vec3> thread;
+    for (int i = 0; i < 80; ++i) thread.push_back({-1.6 + 0.02 * i, 0.05 * std::sin(0.3 * i), 0.5 + 0.005 * std::cos(0.2 * i)});
+    std::vector<std::int32_t> needleNodes{0, 1, 2, 3}, threadNodes(thread.size());
+    for (std::size_t i = 0; i < thread.size(); ++i) threadNodes[i] = static_cast<std::int32_t>(i);
+    CollisionWorld full, listed;
+    for (CollisionWorld* w : {&full, &listed}) {
+        w->addObject({"vessel", trianglePrimitives(v.mesh.triangles), false, {}}, vessel);
+        w->addObject({"needle", polylineCapsules(4, 0.0), false, {}}, needle);
+        w->addObject({"thread", polylineCapsules(80, 0.01), true, {}}, thread);
+        w->addInteraction({"needle", "vessel", true});
+        w->addInteraction({"thread", "vessel", false});
+    }
+    long swept = 0, discrete = 0;
+    std::vector<std::int32_t> moved;
+    for (int step = 0; step < 40; ++step) {
+        // The grab lifts the wall under the thread and lets it sink back.
+        const Vec3 shift(0, 0, 0.01 * (step < 20 ? 1 : -1));
+        moved.clear();
+        for (std::size_t i = 0; i < rest.size(); ++i) {
+            const double q = (rest[i] - Vec3(-1.0, 0, 0.5)).squaredNorm() / (0.6 * 0.6);
+            if (q >= 1) continue;
+            vessel[i] += (1 - q) * (1 - q) * shift;
+            moved.push_back(static_cast<std::int32_t>(i));
+        }
+        for (auto& p : needle) p.z() -= 0.02;  // 20 mm/s
+        for (auto& p : thread) p.x() += 0.002;
+        full.setPositions(0, vessel);
+        full.setPositions(1, needle);
+        full.setPositions(2, thread);
+        listed.setPositions(0, vessel, moved);
+        listed.setPositions(1, needle, needleNodes);
+        listed.setPositions(2, thread, threadNodes);
+        const Contacts& a = full.step();
+        const Contacts& b = listed.step();
+        QCOMPARE(b.size(), a.size());
+        QVERIFY(a.pair == b.pair && a.primitiveA == b.primitiveA && a.primitiveB == b.primitiveB);
+        QVERIFY(a.point == b.point && a.normal == b.normal && a.depth == b.depth);
+        QVERIFY(a.timeOfImpact == b.timeOfImpact && a.entering == b.entering);
+        for (std::size_t i = 0; i < a.size(); ++i) (a.pair[i] == 0 ? swept : discrete) += 1;
+        QVERIFY(listed.tree(0).lastRefitCount() < listed.tree(0).nodeCount() / 2);
+    }
+    QVERIFY(swept >= 2 && discrete > 40);
+    // An unlisted object keeps its tree; a bad index is refused.
+    const std::int32_t bad[] = {static_cast<std::int32_t>(rest.size())};
+    QVERIFY_THROWS_EXCEPTION(DefinitionError, listed.setPositions(0, vessel, bad));
 }
 
 void TstCollisionWorld::badTablesAreRefused()

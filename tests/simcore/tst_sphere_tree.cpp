@@ -9,6 +9,9 @@
 
 #include <QtTest>
 
+#include <algorithm>
+#include <stdexcept>
+
 using namespace simcore;
 using namespace collision_fixtures;
 
@@ -18,6 +21,8 @@ private slots:
     void buildCoversEveryPrimitiveOnce_data();
     void buildCoversEveryPrimitiveOnce();
     void refitStaysValidUnderLargeDeformation();
+    void partialRefitEqualsFullRefit();
+    void partialUpdateChecksAndRebuilds();
     void rigidMotionAndScalingDoNotDegrade();
     void reopeningACollapsedVesselTriggersRebuild();
     void straighteningAHairpinThreadTriggersRebuild();
@@ -127,6 +132,135 @@ void TstSphereTree::refitStaysValidUnderLargeDeformation()
         QVERIFY2(worstContainment(caps, pos) <= 0.0, qPrintable(QString("case %1").arg(c)));
     }
     QCOMPARE(tris.rebuildCount(), 1);  // the initial build only
+}
+
+namespace {
+
+// A local grab: nodes within `radius` (rest distance) of `centre` shift by up to
+// `shift`, with a weight that is exactly 0 outside, as a relaxation solver's
+// region cut-off leaves them. Appends the nodes whose positions changed.
+void localGrab(std::vector<Vec3>& pos, const std::vector<Vec3>& rest, const Vec3& centre, double radius,
+               const Vec3& shift, std::vector<std::int32_t>& moved)
+{
+    for (std::size_t i = 0; i < pos.size(); ++i) {
+        const double q = (rest[i] - centre).squaredNorm() / (radius * radius);
+        if (q >= 1) continue;
+        const Vec3 before = pos[i];
+        pos[i] += (1 - q) * (1 - q) * shift;
+        if (pos[i] != before) moved.push_back(static_cast<std::int32_t>(i));
+    }
+}
+
+bool sameSpheres(const SphereTree& a, const SphereTree& b)
+{
+    if (a.nodeCount() != b.nodeCount()) return false;
+    for (int n = 0; n < a.nodeCount(); ++n)
+        if (a.sphere(n).center != b.sphere(n).center || a.sphere(n).radius != b.sphere(n).radius) return false;
+    return true;
+}
+
+}  // namespace
+
+void TstSphereTree::partialRefitEqualsFullRefit()
+{
+    // 300 steps of one to three local grabs accumulating on a vessel: refitting only
+    // the moved nodes' leaves and their ancestors gives the full refit's spheres bit
+    // for bit, for faces, links as capsules and nodes as points, at every leaf size.
+    std::mt19937_64 rng(5002);
+    std::uniform_real_distribution<double> u(0, 1), sgn(-1, 1);
+    const auto v = smallVessel();
+    const auto& rest = v.mesh.restPositions;
+    std::vector<std::int32_t> all(rest.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<std::int32_t>(i);
+    SphereTreeDef def;
+    def.rebuildDegradation = 1e9;
+    std::vector<SphereTree> partial, full;
+    for (int leaf : {1, 4, 8}) {
+        def.leafSize = leaf;
+        for (const auto& prims : {trianglePrimitives(v.mesh.triangles, 0.005), capsulePrimitives(v.mesh.links, 0.01),
+                                  pointPrimitives(all, 0.02)}) {
+            partial.emplace_back(prims, rest, def);
+            full.emplace_back(prims, rest, def);
+        }
+    }
+    std::vector<Vec3> pos = rest;
+    long refitted = 0, total = 0, movedTotal = 0;
+    std::vector<std::int32_t> moved;
+    for (int step = 0; step < 300; ++step) {
+        moved.clear();
+        const int grabs = 1 + static_cast<int>(u(rng) * 3);
+        for (int g = 0; g < grabs; ++g)
+            localGrab(pos, rest, rest[static_cast<std::size_t>(u(rng) * rest.size())], 0.2 + 1.0 * u(rng),
+                      0.3 * Vec3(sgn(rng), sgn(rng), sgn(rng)), moved);
+        movedTotal += static_cast<long>(moved.size());
+        // Repeats and any order are allowed (two grabs overlapping list a node twice).
+        std::shuffle(moved.begin(), moved.end(), rng);
+        for (std::size_t t = 0; t < partial.size(); ++t) {
+            partial[t].refit(pos, moved);
+            full[t].refit(pos);
+            QVERIFY2(sameSpheres(partial[t], full[t]), qPrintable(QString("step %1 tree %2").arg(step).arg(t)));
+            refitted += partial[t].lastRefitCount();
+            total += full[t].nodeCount();
+            QCOMPARE(full[t].lastRefitCount(), full[t].nodeCount());
+        }
+        QVERIFY(worstContainment(partial[1], pos) <= 0.0);
+    }
+    QVERIFY(movedTotal > 300);
+    // Local grabs touch a part of the tree: measured 0.17 of the spheres on this run.
+    QVERIFY2(refitted < total / 3, qPrintable(QString::number(double(refitted) / total)));
+    // Unlisted motion leaves the spheres stale: the equality above is not automatic.
+    moved.clear();
+    localGrab(pos, rest, rest[0], 0.5, Vec3(0.3, 0.2, 0.1), moved);
+    QVERIFY(!moved.empty());
+    partial[1].refit(pos, {});
+    full[1].refit(pos);
+    QVERIFY(!sameSpheres(partial[1], full[1]));
+    // Nothing moved: nothing refitted; a bad index is refused.
+    partial[0].refit(pos, {});
+    QCOMPARE(partial[0].lastRefitCount(), 0);
+    const std::int32_t bad[] = {static_cast<std::int32_t>(rest.size())};
+    QVERIFY_THROWS_EXCEPTION(std::out_of_range, partial[0].refit(pos, bad));
+    const std::int32_t negative[] = {-1};
+    QVERIFY_THROWS_EXCEPTION(std::out_of_range, partial[0].refit(pos, negative));
+}
+
+void TstSphereTree::partialUpdateChecksAndRebuilds()
+{
+    // The pinched vessel of reopeningACollapsedVesselTriggersRebuild, released with
+    // every node listed as moved: the check (re-measuring only refitted leaves)
+    // rebuilds on the same call as the full update does, to the same tree.
+    const auto v = smallVessel();
+    const auto& rest = v.mesh.restPositions;
+    std::vector<Vec3> flat = rest;
+    for (auto& p : flat) p.z() *= 0.02;
+    std::vector<std::int32_t> all(rest.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<std::int32_t>(i);
+    SphereTree u(trianglePrimitives(v.mesh.triangles), flat, SphereTreeDef{4, 1.5, 3});
+    SphereTree w(trianglePrimitives(v.mesh.triangles), flat, SphereTreeDef{4, 1.5, 3});
+    QVERIFY(!u.update(rest, {}));  // nothing moved: does not count towards the interval
+    QVERIFY(!u.update(rest, all));
+    QVERIFY(!w.update(rest));
+    QVERIFY(!u.update(rest, {}));
+    QVERIFY(!u.update(rest, {}));
+    QVERIFY(!u.update(rest, all));
+    QVERIFY(!w.update(rest));
+    QVERIFY(u.update(rest, all));
+    QVERIFY(w.update(rest));
+    QCOMPARE(u.rebuildCount(), 2);
+    QVERIFY(sameSpheres(u, w));
+    // Small local grabs afterwards: the incremental measure follows the full one.
+    std::vector<Vec3> pos = rest;
+    std::vector<std::int32_t> moved;
+    std::mt19937_64 rng(5003);
+    std::uniform_real_distribution<double> r(0, 1);
+    for (int step = 0; step < 30; ++step) {
+        moved.clear();
+        localGrab(pos, rest, rest[static_cast<std::size_t>(r(rng) * rest.size())], 0.8, Vec3(0.05, 0.1, -0.08), moved);
+        const bool ru = u.update(pos, moved), rw = w.update(pos);
+        QCOMPARE(ru, rw);
+        QVERIFY(std::abs(u.degradation() - w.degradation()) < 1e-12);
+    }
+    QVERIFY(std::abs(u.degradation() - 1.0) > 1e-6);  // the grabs did change the measure
 }
 
 void TstSphereTree::rigidMotionAndScalingDoNotDegrade()

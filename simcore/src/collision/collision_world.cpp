@@ -21,7 +21,10 @@ int CollisionWorld::addObject(const CollisionObjectDef& def, std::span<const Vec
 {
     if (def.name.empty()) throw DefinitionError("CollisionObjectDef.name", "must not be empty");
     if (objectIndex(def.name) >= 0) throw DefinitionError("CollisionObjectDef.name", "'" + def.name + "' is already in the world");
-    Object o{def, SphereTree(def.primitives, positions, def.tree), positions, {}, false, false};
+    Object o;
+    o.def = def;
+    o.tree = SphereTree(def.primitives, positions, def.tree);
+    o.positions = positions;
     objects_.push_back(std::move(o));
     rebuildPairs();
     return objectCount() - 1;
@@ -73,6 +76,20 @@ void CollisionWorld::setPositions(int object, std::span<const Vec3> positions)
                                   + std::to_string(o.positions.size()) + " positions, got " + std::to_string(positions.size()));
     o.positions = positions;
     o.moved = true;
+    o.listed = false;
+}
+
+void CollisionWorld::setPositions(int object, std::span<const Vec3> positions, std::span<const std::int32_t> movedNodes)
+{
+    setPositions(object, positions);
+    Object& o = objects_[object];
+    const auto n = static_cast<std::int32_t>(o.positions.size());
+    for (const auto v : movedNodes)
+        if (v < 0 || v >= n)
+            throw DefinitionError("CollisionWorld.setPositions", "object '" + o.def.name + "': moved node "
+                                      + std::to_string(v) + " outside [0, " + std::to_string(n) + ")");
+    o.movedNodes = movedNodes;
+    o.listed = true;
 }
 
 const Contacts& CollisionWorld::step()
@@ -80,8 +97,13 @@ const Contacts& CollisionWorld::step()
     contacts_.clear();
     narrowTested_ = 0;
     rebuilt_ = 0;
-    for (auto& o : objects_)
-        if (o.moved) rebuilt_ += o.tree.update(o.positions) ? 1 : 0;
+    for (auto& o : objects_) {
+        o.motion = 0;
+        if (!o.moved) continue;
+        rebuilt_ += (o.listed ? o.tree.update(o.positions, o.movedNodes) : o.tree.update(o.positions)) ? 1 : 0;
+        if (o.keepsPrevious)
+            o.motion = o.listed ? maxDisplacement(o.previous, o.positions, o.movedNodes) : maxDisplacement(o.previous, o.positions);
+    }
 
     for (int p = 0; p < static_cast<int>(pairs_.size()); ++p) {
         const CollisionPair& cp = pairs_[p];
@@ -90,7 +112,7 @@ const Contacts& CollisionWorld::step()
         if (A.tree.nodeCount() == 0 || B.tree.nodeCount() == 0) continue;
         if (cp.continuous) {
             // Broad phase over the step: both objects' spheres grown by their motion.
-            const double grow = maxDisplacement(A.previous, A.positions) + maxDisplacement(B.previous, B.positions);
+            const double grow = A.motion + B.motion;
             const double reach = A.tree.bounds().radius + B.tree.bounds().radius + grow;
             if ((A.tree.bounds().center - B.tree.bounds().center).squaredNorm() > reach * reach) continue;
             ++narrowTested_;
@@ -98,8 +120,8 @@ const Contacts& CollisionWorld::step()
             for (int s = 0; s < static_cast<int>(caps.size()); ++s) {
                 const auto& n = caps.nodes[s];
                 sweptHits_.clear();
-                querySweptSegment(B.tree, B.previous, B.positions, A.previous[n[0]], A.previous[n[1]], A.positions[n[0]],
-                                  A.positions[n[1]], sweptHits_);
+                querySweptSegment(B.tree, B.previous, B.positions, B.motion, A.previous[n[0]], A.previous[n[1]],
+                                  A.positions[n[0]], A.positions[n[1]], sweptHits_);
                 for (const auto& h : sweptHits_) {
                     const auto& t = B.def.primitives.nodes[h.triangle];
                     auto at = [&](int k) { return B.previous[t[k]] + h.toi * (B.positions[t[k]] - B.previous[t[k]]); };
@@ -139,8 +161,15 @@ const Contacts& CollisionWorld::step()
         }
     }
     for (auto& o : objects_) {
-        if (o.keepsPrevious) o.previous.assign(o.positions.begin(), o.positions.end());
+        if (o.keepsPrevious && o.moved) {
+            if (o.listed)
+                for (const auto v : o.movedNodes) o.previous[v] = o.positions[v];
+            else
+                o.previous.assign(o.positions.begin(), o.positions.end());
+        }
         o.moved = false;
+        o.listed = false;
+        o.movedNodes = {};
     }
     return contacts_;
 }

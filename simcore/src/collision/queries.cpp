@@ -31,18 +31,27 @@ Sphere boundingSphere(const Vec3* pts, int n)
     return {c, std::sqrt(r2) * (1 + 1e-12) + 1e-12};
 }
 
-// False when `node` is a leaf of exactly one capsule whose inflated segment cannot
-// reach sphere s; true otherwise (the caller then tests on).
-bool capsuleReaches(const SphereTree& t, int node, std::span<const Vec3> pos, const Sphere& s)
+// False when `node` is a leaf of at most two capsules or triangles none of whose
+// inflated cores reaches sphere s; true otherwise (the caller then tests on). A
+// leaf's sphere is loose around a slender capsule or a long tool face, the
+// primitive's own distance to the other sphere is not.
+bool leafReaches(const SphereTree& t, int node, std::span<const Vec3> pos, const Sphere& s)
 {
-    if (t.primitives().kind != PrimitiveKind::Capsule) return true;
-    const auto prims = t.leafPrimitives(node);
-    if (prims.size() != 1) return true;
-    const auto& n = t.primitives().nodes[prims[0]];
-    const Vec3 &p0 = pos[n[0]], &p1 = pos[n[1]];
-    const Vec3 q = p0 + closestOnSegment(s.center, p0, p1) * (p1 - p0);
-    const double reach = s.radius + t.primitives().radius_mm;
-    return (q - s.center).squaredNorm() <= reach * reach * (1 + 1e-12) + 1e-24;
+    const PrimitiveList& prims = t.primitives();
+    if (prims.kind == PrimitiveKind::Point) return true;
+    const auto leaf = t.leafPrimitives(node);
+    if (leaf.size() > 2) return true;
+    const double reach = s.radius + prims.radius_mm;
+    const double limit = reach * reach * (1 + 1e-12) + 1e-24;
+    for (const auto p : leaf) {
+        const auto& n = prims.nodes[p];
+        const Vec3 &p0 = pos[n[0]], &p1 = pos[n[1]];
+        Vec3 q;
+        if (prims.kind == PrimitiveKind::Capsule) q = p0 + closestOnSegment(s.center, p0, p1) * (p1 - p0);
+        else q = closestPointTriangle(s.center, p0, p1, pos[n[2]]).point;
+        if ((q - s.center).squaredNorm() <= limit) return true;
+    }
+    return false;
 }
 
 // Visit every leaf whose sphere passes `test`, calling `leaf(primitive)` for each primitive.
@@ -114,10 +123,8 @@ void queryPairs(const SphereTree& a, std::span<const Vec3> positionsA, const Sph
         const Sphere& sb = b.sphere(q.j);
         if (!overlaps(sa, sb.center, sb.radius)) continue;
         const bool la = a.isLeaf(q.i), lb = b.isLeaf(q.j);
-        // A leaf holding one thread segment: its sphere is loose around a slender
-        // capsule, the segment's own distance to the other sphere is not.
-        if (la && !capsuleReaches(a, q.i, positionsA, sb)) continue;
-        if (lb && !capsuleReaches(b, q.j, positionsB, sa)) continue;
+        if (la && !leafReaches(a, q.i, positionsA, sb)) continue;
+        if (lb && !leafReaches(b, q.j, positionsB, sa)) continue;
         if (la && lb) {
             // Boxes once per leaf primitive, not once per pair.
             const auto ap = a.leafPrimitives(q.i);
@@ -236,14 +243,32 @@ double maxDisplacement(std::span<const Vec3> previous, std::span<const Vec3> pos
     return std::sqrt(m2);
 }
 
+double maxDisplacement(std::span<const Vec3> previous, std::span<const Vec3> positions,
+                       std::span<const std::int32_t> movedNodes)
+{
+    if (previous.size() != positions.size())
+        throw std::invalid_argument("maxDisplacement: previous and current position arrays differ in size");
+    double m2 = 0;
+    for (const auto i : movedNodes) m2 = std::max(m2, (positions[i] - previous[i]).squaredNorm());
+    return std::sqrt(m2);
+}
+
 void querySweptSegment(const SphereTree& triangles, std::span<const Vec3> previous, std::span<const Vec3> positions,
                        const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1, std::vector<SweptHit>& out)
+{
+    if (triangles.primitives().kind != PrimitiveKind::Triangle) return;
+    querySweptSegment(triangles, previous, positions, maxDisplacement(previous, positions), p0, p1, q0, q1, out);
+}
+
+void querySweptSegment(const SphereTree& triangles, std::span<const Vec3> previous, std::span<const Vec3> positions,
+                       double maxMotion, const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1,
+                       std::vector<SweptHit>& out)
 {
     if (triangles.primitives().kind != PrimitiveKind::Triangle) return;
     const std::size_t from = out.size();
     // The tree bounds the triangles at the end of the step; every node moved at
     // most `inflate` during it, and the segment stays in the hull of its four end points.
-    const double inflate = maxDisplacement(previous, positions) * (1 + 1e-12) + 1e-12;
+    const double inflate = maxMotion * (1 + 1e-12) + 1e-12;
     const Vec3 pts[4] = {p0, p1, q0, q1};
     const Sphere probe = boundingSphere(pts, 4);
     SweptHit hit;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace simcore {
@@ -103,73 +104,174 @@ void SphereTree::rebuild(std::span<const Vec3> positions)
         leafNodes_.insert(leafNodes_.end(), scratch.begin(), scratch.end());
     }
     leafNodeFirst_[nodeCount()] = static_cast<std::int32_t>(leafNodes_.size());
+
+    parent_.assign(spheres_.size(), -1);
+    for (int node = 0; node < nodeCount(); ++node)
+        if (count_[node] == 0) parent_[first_[node]] = parent_[first_[node] + 1] = node;
+    // Node -> leaves (counting sort of the leaves' node lists).
+    vertexLeafFirst_.assign(positions.size() + 1, 0);
+    for (const auto v : leafNodes_) ++vertexLeafFirst_[v + 1];
+    for (std::size_t v = 0; v < positions.size(); ++v) vertexLeafFirst_[v + 1] += vertexLeafFirst_[v];
+    vertexLeaves_.resize(leafNodes_.size());
+    {
+        std::vector<std::int32_t> fill(vertexLeafFirst_.begin(), vertexLeafFirst_.end() - 1);
+        for (int node = 0; node < nodeCount(); ++node)
+            for (int j = leafNodeFirst_[node]; j < leafNodeFirst_[node + 1]; ++j) vertexLeaves_[fill[leafNodes_[j]]++] = node;
+    }
+    dirty_.assign(spheres_.size(), 0);
+    sizeStale_.assign(spheres_.size(), 0);
+    leafSize_.assign(spheres_.size(), 0.0);
+
     refit(positions);
     measureDegradation(positions);
     sinceCheck_ = 0;
-    treeSum0_ = internalSum_ + leafSum_;
+    treeSum0_ = treeSum_;
     primitiveSizeSum0_ = primitiveSizeSum_;
     ++rebuilds_;
 }
 
-void SphereTree::refit(std::span<const Vec3> positions)
+void SphereTree::refitNode(int i, std::span<const Vec3> positions)
 {
-    const double inflate = prims_.radius_mm;
-    double internalSum = 0, leafSum = 0;
-    for (int i = nodeCount() - 1; i >= 0; --i) {
-        if (count_[i] > 0) {
-            const std::int32_t* nd = leafNodes_.data() + leafNodeFirst_[i];
-            const int cnt = leafNodeFirst_[i + 1] - leafNodeFirst_[i];
-            Vec3 lo = positions[nd[0]], hi = lo;
-            for (int j = 1; j < cnt; ++j) {
-                const Vec3& x = positions[nd[j]];
-                lo = lo.cwiseMin(x);
-                hi = hi.cwiseMax(x);
-            }
-            const Vec3 c = 0.5 * (lo + hi);
-            double r2 = 0;
-            for (int j = 0; j < cnt; ++j) r2 = std::max(r2, (positions[nd[j]] - c).squaredNorm());
-            spheres_[i] = {c, pad(std::sqrt(r2) + inflate)};
-            leafSum += spheres_[i].radius;
-        } else {
-            const int l = first_[i];
-            spheres_[i] = enclosingSphere(spheres_[l], spheres_[l + 1]);
-            internalSum += spheres_[i].radius;
+    if (count_[i] > 0) {
+        const std::int32_t* nd = leafNodes_.data() + leafNodeFirst_[i];
+        const int cnt = leafNodeFirst_[i + 1] - leafNodeFirst_[i];
+        Vec3 lo = positions[nd[0]], hi = lo;
+        for (int j = 1; j < cnt; ++j) {
+            const Vec3& x = positions[nd[j]];
+            lo = lo.cwiseMin(x);
+            hi = hi.cwiseMax(x);
         }
+        const Vec3 c = 0.5 * (lo + hi);
+        double r2 = 0;
+        for (int j = 0; j < cnt; ++j) r2 = std::max(r2, (positions[nd[j]] - c).squaredNorm());
+        spheres_[i] = {c, pad(std::sqrt(r2) + prims_.radius_mm)};
+        sizeStale_[i] = 1;
+    } else {
+        const int l = first_[i];
+        spheres_[i] = enclosingSphere(spheres_[l], spheres_[l + 1]);
     }
-    internalSum_ = internalSum;
-    leafSum_ = leafSum;
 }
 
-double SphereTree::measureDegradation(std::span<const Vec3> positions)
+void SphereTree::refit(std::span<const Vec3> positions)
+{
+    for (int i = nodeCount() - 1; i >= 0; --i) refitNode(i, positions);
+    lastRefitCount_ = nodeCount();
+}
+
+void SphereTree::refit(std::span<const Vec3> positions, std::span<const std::int32_t> movedNodes)
+{
+    lastRefitCount_ = 0;
+    if (nodeCount() == 0) return;
+    const auto vertexCount = static_cast<std::int32_t>(vertexLeafFirst_.size()) - 1;
+    // Mark the moved nodes' leaves and their ancestors; a climb stops at the first
+    // node already marked (its ancestors are too).
+    int hi = -1, marked = 0;
+    std::uint8_t* dirty = dirty_.data();
+    for (const auto v : movedNodes) {
+        if (v < 0 || v >= vertexCount) throw std::out_of_range("SphereTree::refit: moved node " + std::to_string(v)
+                                                              + " outside [0, " + std::to_string(vertexCount) + ")");
+        for (int j = vertexLeafFirst_[v]; j < vertexLeafFirst_[v + 1]; ++j) {
+            int n = vertexLeaves_[j];
+            hi = std::max(hi, n);
+            while (n >= 0 && !dirty[n]) {
+                dirty[n] = 1;
+                ++marked;
+                n = parent_[n];
+            }
+        }
+    }
+    // Children are stored after their parents: a reverse sweep over the marks
+    // refits every child before its parent.
+    for (int i = hi; i >= 0 && marked > 0; --i) {
+        if (!dirty[i]) continue;
+        dirty[i] = 0;
+        --marked;
+        refitNode(i, positions);
+        ++lastRefitCount_;
+    }
+}
+
+double SphereTree::internalRadiusSum() const
+{
+    double sum = 0;
+    for (int i = 0; i < nodeCount(); ++i)
+        if (count_[i] == 0) sum += spheres_[i].radius;
+    return sum;
+}
+
+double SphereTree::leafRadiusSum() const
+{
+    double sum = 0;
+    for (int i = 0; i < nodeCount(); ++i)
+        if (count_[i] > 0) sum += spheres_[i].radius;
+    return sum;
+}
+
+double SphereTree::leafPrimitiveSize(int node, std::span<const Vec3> positions) const
 {
     // A primitive's own size (longest edge) does not depend on the partition: the
     // reference the tree's growth is measured against.
     double sum = 0;
-    for (const auto& nd : prims_.nodes) {
+    for (const auto p : leafPrimitives(node)) {
+        const auto& nd = prims_.nodes[p];
         const Vec3 &x0 = positions[nd[0]], &x1 = positions[nd[1]], &x2 = positions[nd[2]];
         sum += std::sqrt(std::max({(x1 - x0).squaredNorm(), (x2 - x1).squaredNorm(), (x0 - x2).squaredNorm()}));
     }
+    return sum;
+}
+
+double SphereTree::measureStale(std::span<const Vec3> positions)
+{
+    double sum = 0;
+    for (int i = 0; i < nodeCount(); ++i) {
+        if (count_[i] == 0) continue;
+        if (sizeStale_[i]) {
+            leafSize_[i] = leafPrimitiveSize(i, positions);
+            sizeStale_[i] = 0;
+        }
+        sum += leafSize_[i];
+    }
     primitiveSizeSum_ = sum;
+    treeSum_ = nodeRadiusSum();
     return degradation();
+}
+
+double SphereTree::measureDegradation(std::span<const Vec3> positions)
+{
+    std::fill(sizeStale_.begin(), sizeStale_.end(), std::uint8_t{1});
+    return measureStale(positions);
 }
 
 double SphereTree::degradation() const
 {
     if (!(treeSum0_ > 0)) return 1.0;
-    const double treeGrowth = (internalSum_ + leafSum_) / treeSum0_;
+    const double treeGrowth = treeSum_ / treeSum0_;
     // Point clouds have no primitive size: their tree's growth alone is the measure.
     if (!(primitiveSizeSum0_ > 0) || !(primitiveSizeSum_ > 0)) return treeGrowth;
     return treeGrowth / (primitiveSizeSum_ / primitiveSizeSum0_);
 }
 
+bool SphereTree::check(std::span<const Vec3> positions, bool staleOnly)
+{
+    if (++sinceCheck_ < def_.degradationCheckInterval) return false;
+    sinceCheck_ = 0;
+    const double d = staleOnly ? measureStale(positions) : measureDegradation(positions);
+    if (d <= def_.rebuildDegradation) return false;
+    rebuild(positions);
+    return true;
+}
+
 bool SphereTree::update(std::span<const Vec3> positions)
 {
     refit(positions);
-    if (++sinceCheck_ < def_.degradationCheckInterval) return false;
-    sinceCheck_ = 0;
-    if (measureDegradation(positions) <= def_.rebuildDegradation) return false;
-    rebuild(positions);
-    return true;
+    return check(positions, false);
+}
+
+bool SphereTree::update(std::span<const Vec3> positions, std::span<const std::int32_t> movedNodes)
+{
+    if (movedNodes.empty()) return false;
+    refit(positions, movedNodes);
+    return check(positions, true);
 }
 
 }  // namespace simcore

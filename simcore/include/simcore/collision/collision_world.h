@@ -68,6 +68,13 @@ public:
     // The object's positions for this step (the array must stay alive and
     // unchanged until step() returns).
     void setPositions(int object, std::span<const Vec3> positions);
+    // The same, naming the nodes whose positions changed since the last step (a
+    // relaxation solver's active region, a tool's vertices when it moved): only
+    // their leaves and ancestors are refitted, and a continuous pair's motion bound
+    // and previous positions are taken over them alone. Every node not listed must
+    // be where it was at the last step. Both arrays must stay alive and unchanged
+    // until step() returns; an empty list means nothing moved.
+    void setPositions(int object, std::span<const Vec3> positions, std::span<const std::int32_t> movedNodes);
     const Contacts& step();
     const Contacts& contacts() const { return contacts_; }
 
@@ -82,7 +89,10 @@ private:
         SphereTree tree;
         std::span<const Vec3> positions;
         std::vector<Vec3> previous;  // end-of-last-step positions, kept only for continuous pairs
+        std::span<const std::int32_t> movedNodes;
+        double motion = 0;           // mm, largest node displacement of this step (continuous pairs)
         bool moved = false;
+        bool listed = false;         // movedNodes names the nodes that moved
         bool keepsPrevious = false;
     };
     void rebuildPairs();

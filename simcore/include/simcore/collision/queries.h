@@ -77,9 +77,18 @@ struct SweptHit {
 };
 void querySweptSegment(const SphereTree& triangles, std::span<const Vec3> previous, std::span<const Vec3> positions,
                        const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1, std::vector<SweptHit>& out);
+// The same with the triangles' largest node displacement over the step given
+// (>= maxDisplacement(previous, positions), mm), so that many segments against one
+// object pay for it once; a caller that knows which nodes moved computes it from those.
+void querySweptSegment(const SphereTree& triangles, std::span<const Vec3> previous, std::span<const Vec3> positions,
+                       double maxMotion, const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1,
+                       std::vector<SweptHit>& out);
 
 // Largest node displacement between two position arrays, mm: the inflation that makes
 // a tree refitted on `positions` bound the whole step's motion.
 double maxDisplacement(std::span<const Vec3> previous, std::span<const Vec3> positions);
+// Over the listed nodes only (the others did not move), mm.
+double maxDisplacement(std::span<const Vec3> previous, std::span<const Vec3> positions,
+                       std::span<const std::int32_t> movedNodes);
 
 }  // namespace simcore

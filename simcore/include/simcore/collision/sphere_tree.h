@@ -36,9 +36,21 @@ public:
     // Bottom-up: each leaf's sphere from its primitives' nodes, each parent the
     // smallest sphere containing its two children's spheres.
     void refit(std::span<const Vec3> positions);
+    // Partial refit: recomputes only the leaves holding a node of `movedNodes`
+    // (indices into positions, repeats allowed) and their ancestors, keeping every
+    // other sphere. When movedNodes lists every node whose position changed since
+    // the last refit, the spheres equal refit(positions)'s bit for bit. Throws
+    // std::out_of_range for an index outside the positions the tree was built on.
+    void refit(std::span<const Vec3> positions, std::span<const std::int32_t> movedNodes);
     // refit(); every def.degradationCheckInterval calls also measureDegradation() and
     // rebuild() if it exceeds def.rebuildDegradation. Returns true if it rebuilt.
     bool update(std::span<const Vec3> positions);
+    // The same with a partial refit. Calls with no moved node change nothing and do
+    // not count towards the check interval; the check re-measures only the
+    // primitives of leaves refitted since the last one.
+    bool update(std::span<const Vec3> positions, std::span<const std::int32_t> movedNodes);
+    // Spheres recomputed by the last refit (all of them for a full refit).
+    int lastRefitCount() const { return lastRefitCount_; }
     // Measures the primitives' sizes at `positions` (those of the last refit) and
     // returns degradation().
     double measureDegradation(std::span<const Vec3> positions);
@@ -50,10 +62,11 @@ public:
     // partition no longer matching the shape. As of the last measurement
     // (measureDegradation(), update()'s periodic check, rebuild()).
     double degradation() const;
-    double nodeRadiusSum() const { return internalSum_ + leafSum_; }  // mm
-    double internalRadiusSum() const { return internalSum_; }  // mm
-    double leafRadiusSum() const { return leafSum_; }          // mm
-    double primitiveSizeSum() const { return primitiveSizeSum_; }  // mm, Σ longest edges
+    // Of the current spheres (a pass over the nodes).
+    double nodeRadiusSum() const { return internalRadiusSum() + leafRadiusSum(); }  // mm
+    double internalRadiusSum() const;  // mm
+    double leafRadiusSum() const;      // mm
+    double primitiveSizeSum() const { return primitiveSizeSum_; }  // mm, Σ longest edges, as last measured
     int rebuildCount() const { return rebuilds_; }
 
     const PrimitiveList& primitives() const { return prims_; }
@@ -64,6 +77,7 @@ public:
     const Sphere& bounds() const { return spheres_.front(); }
     bool isLeaf(int node) const { return count_[node] > 0; }
     int firstChild(int node) const { return first_[node]; }  // the second child is firstChild + 1
+    int parent(int node) const { return parent_[node]; }     // -1 for the root
     std::span<const std::int32_t> leafPrimitives(int node) const
     {
         return {order_.data() + first_[node], static_cast<std::size_t>(count_[node])};
@@ -79,8 +93,19 @@ private:
     // Distinct nodes of each leaf's primitives (a vessel face's nodes are shared by
     // ~6 faces): leafNodes_[leafNodeFirst_[n] .. leafNodeFirst_[n + 1]) for node n.
     std::vector<std::int32_t> leafNodeFirst_, leafNodes_;
+    std::vector<std::int32_t> parent_;
+    // The inverse: the leaves holding node v are vertexLeaves_[vertexLeafFirst_[v] .. [v + 1]).
+    std::vector<std::int32_t> vertexLeafFirst_, vertexLeaves_;
+    std::vector<std::uint8_t> dirty_;      // partial refit's marks, all 0 between calls
+    std::vector<std::uint8_t> sizeStale_;  // per node: leaf refitted since its sizes were measured
+    std::vector<double> leafSize_;         // per node: Σ longest edges of a leaf's primitives, mm
+    void refitNode(int node, std::span<const Vec3> positions);
+    double leafPrimitiveSize(int node, std::span<const Vec3> positions) const;
+    double measureStale(std::span<const Vec3> positions);
+    bool check(std::span<const Vec3> positions, bool staleOnly);
     int sinceCheck_ = 0;
-    double internalSum_ = 0, leafSum_ = 0, primitiveSizeSum_ = 0, treeSum0_ = 0, primitiveSizeSum0_ = 0;
+    int lastRefitCount_ = 0;
+    double treeSum_ = 0, primitiveSizeSum_ = 0, treeSum0_ = 0, primitiveSizeSum0_ = 0;
     int rebuilds_ = 0;
 };
 
