@@ -1,5 +1,5 @@
 // `microsim-cli bench collision [--json] [--steps N] [--brute-every N] [--variant 3k|10k|all]
-//  [--engines fcl-aabb,fcl-obbrss,brute-force]` (microsim always runs)
+//  [--engines fcl-aabb,fcl-obbrss,brute-force] [--vessel-margin MM]` (microsim always runs)
 //
 // Per step of a deforming two-vessel scene: refit time, each query's time and the
 // total, for the microsim sphere trees, FCL 0.7 (AABB and OBBRSS BVHs) and brute
@@ -144,8 +144,9 @@ int run(const BenchArgs& args)
         else if (a == QLatin1String("--brute-every") && hasValue) bruteEvery = args.args[++i].toInt();
         else if (a == QLatin1String("--variant") && hasValue) variant = args.args[++i];
         else if (a == QLatin1String("--engines") && hasValue) engines = args.args[++i].split(QLatin1Char(','));
+        else if (a == QLatin1String("--vessel-margin") && hasValue) setMicrosimVesselMargin(args.args[++i].toDouble());
         else {
-            err << "usage: microsim-cli bench collision [--json] [--steps N] [--brute-every N] [--variant 3k|10k|all] [--engines fcl-aabb,fcl-obbrss,brute-force]\n";
+            err << "usage: microsim-cli bench collision [--json] [--steps N] [--brute-every N] [--variant 3k|10k|all] [--engines fcl-aabb,fcl-obbrss,brute-force] [--vessel-margin MM]\n";
             return 2;
         }
     }

@@ -45,6 +45,8 @@ public:
 constexpr double kBand = 1e-6;  // mm
 
 std::unique_ptr<Engine> makeMicrosimEngine(const Scene& scene);
+// SphereTreeDef::refitMargin_mm of the microsim engine's vessel trees (mm, default 0: exact partial refits).
+void setMicrosimVesselMargin(double mm);
 std::unique_ptr<Engine> makeBruteForceEngine(const Scene& scene);
 std::unique_ptr<Engine> makeFclAabbEngine(const Scene& scene);
 std::unique_ptr<Engine> makeFclObbrssEngine(const Scene& scene);

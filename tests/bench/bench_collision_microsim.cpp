@@ -17,13 +17,18 @@ const char* phaseName(int phase)
 
 namespace {
 
+double vesselMargin_mm = 0.0;  // --vessel-margin
+
 // Leaf sizes tuned on this scene: vessel faces are small and many, so big leaves
 // halve the refit for little query cost; thread segments are long and thin, so
 // one per leaf keeps their spheres tight.
+// Exact partial refits by default: lazy ones (--vessel-margin 0.01) refit a third
+// fewer instructions but the looser spheres cost the queries as much again here.
 SphereTreeDef vesselTreeDef()
 {
     SphereTreeDef d;
     d.leafSize = 8;
+    d.refitMargin_mm = vesselMargin_mm;
     return d;
 }
 
@@ -236,6 +241,7 @@ private:
 
 }  // namespace
 
+void setMicrosimVesselMargin(double mm) { vesselMargin_mm = mm; }
 std::unique_ptr<Engine> makeMicrosimEngine(const Scene& scene) { return std::make_unique<MicrosimEngine>(scene); }
 std::unique_ptr<Engine> makeBruteForceEngine(const Scene& scene) { return std::make_unique<BruteForceEngine>(scene); }
 

@@ -157,7 +157,15 @@ void TstCollisionQueries::pairsMatchBruteForce()
     SphereTree suture(polylineCapsules(80, 0.03), thread);
     std::vector<Vec3> tool = forceps_.rest;
     SphereTree jaws(trianglePrimitives(forceps_.triangles, 0.0), tool);
-    long counts[3] = {0, 0, 0};
+    // One face per leaf (the exact face distance prunes the descent) and a lazily
+    // refitted vessel (spheres grown by a margin, kept while they still bound).
+    SphereTree jaws1(trianglePrimitives(forceps_.triangles, 0.0), tool, SphereTreeDef{1, 1.5});
+    SphereTreeDef lazy;
+    lazy.refitMargin_mm = 0.02;
+    SphereTree vesselLazy(trianglePrimitives(vessel_.mesh.triangles), rest, lazy);
+    std::vector<std::int32_t> all(rest.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<std::int32_t>(i);
+    long counts[5] = {0, 0, 0, 0, 0};
     for (int c = 0; c < 100 / kScale; ++c) {
         const auto pos = deform(rest, randomField(rng, kLo, kHi, 1.0), rng, 0.02);
         const Eigen::Isometry3d pose = randomPose(rng);
@@ -167,6 +175,8 @@ void TstCollisionQueries::pairsMatchBruteForce()
         vessel.update(pos);
         suture.update(thread);
         jaws.update(tool);
+        jaws1.update(tool);
+        vesselLazy.update(pos, all);
         struct Case {
             const SphereTree* a;
             std::span<const Vec3> pa;
@@ -174,8 +184,12 @@ void TstCollisionQueries::pairsMatchBruteForce()
             std::span<const Vec3> pb;
         };
         // thread–vessel (draping), thread–jaw, jaw–vessel (prodding, triangle–triangle)
-        const Case cases[3] = {{&suture, thread, &vessel, pos}, {&suture, thread, &jaws, tool}, {&jaws, tool, &vessel, pos}};
-        for (int k = 0; k < 3; ++k) {
+        const Case cases[5] = {{&suture, thread, &vessel, pos},
+                               {&suture, thread, &jaws, tool},
+                               {&jaws, tool, &vessel, pos},
+                               {&suture, thread, &jaws1, tool},
+                               {&jaws1, tool, &vesselLazy, pos}};
+        for (int k = 0; k < 5; ++k) {
             std::vector<PairHit> a, b;
             queryPairs(*cases[k].a, cases[k].pa, *cases[k].b, cases[k].pb, a);
             brute::queryPairs(cases[k].a->primitives(), cases[k].pa, cases[k].b->primitives(), cases[k].pb, b);

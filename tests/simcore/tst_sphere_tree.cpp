@@ -23,6 +23,7 @@ private slots:
     void refitStaysValidUnderLargeDeformation();
     void partialRefitEqualsFullRefit();
     void partialUpdateChecksAndRebuilds();
+    void lazyRefitStaysValid();
     void rigidMotionAndScalingDoNotDegrade();
     void reopeningACollapsedVesselTriggersRebuild();
     void straighteningAHairpinThreadTriggersRebuild();
@@ -261,6 +262,47 @@ void TstSphereTree::partialUpdateChecksAndRebuilds()
         QVERIFY(std::abs(u.degradation() - w.degradation()) < 1e-12);
     }
     QVERIFY(std::abs(u.degradation() - 1.0) > 1e-6);  // the grabs did change the measure
+}
+
+void TstSphereTree::lazyRefitStaysValid()
+{
+    // Lazy partial refits (a 0.02 mm margin): after 300 steps of small and large
+    // local grabs every sphere still contains its children and its primitives
+    // (tolerance 0), and small motions recompute far fewer spheres than exact
+    // partial refits do.
+    std::mt19937_64 rng(5004);
+    std::uniform_real_distribution<double> u(0, 1), sgn(-1, 1);
+    const auto v = smallVessel();
+    const auto& rest = v.mesh.restPositions;
+    SphereTreeDef lazyDef;
+    lazyDef.rebuildDegradation = 1e9;
+    lazyDef.refitMargin_mm = 0.02;
+    SphereTreeDef exactDef = lazyDef;
+    exactDef.refitMargin_mm = 0.0;
+    SphereTree lazyTris(trianglePrimitives(v.mesh.triangles, 0.005), rest, lazyDef);
+    SphereTree lazyCaps(capsulePrimitives(v.mesh.links, 0.01), rest, lazyDef);
+    SphereTree exactTris(trianglePrimitives(v.mesh.triangles, 0.005), rest, exactDef);
+    std::vector<Vec3> pos = rest;
+    std::vector<std::int32_t> moved;
+    long lazyCount = 0, exactCount = 0;
+    for (int step = 0; step < 300; ++step) {
+        moved.clear();
+        // Mostly tremor-sized motion (5 um), every 25th step a 0.3 mm jerk.
+        const double amp = step % 25 == 0 ? 0.3 : 0.005;
+        localGrab(pos, rest, rest[static_cast<std::size_t>(u(rng) * rest.size())], 0.3 + u(rng),
+                  amp * Vec3(sgn(rng), sgn(rng), sgn(rng)), moved);
+        lazyTris.refit(pos, moved);
+        lazyCaps.refit(pos, moved);
+        exactTris.refit(pos, moved);
+        lazyCount += lazyTris.lastRefitCount();
+        exactCount += exactTris.lastRefitCount();
+        QVERIFY2(worstContainment(lazyTris, pos) <= 0.0, qPrintable(QString("step %1").arg(step)));
+        QVERIFY2(worstContainment(lazyCaps, pos) <= 0.0, qPrintable(QString("step %1").arg(step)));
+    }
+    QVERIFY2(lazyCount * 3 < exactCount, qPrintable(QString("%1 vs %2").arg(lazyCount).arg(exactCount)));
+    QVERIFY(lazyCount > 0);
+    QVERIFY_THROWS_EXCEPTION(DefinitionError, SphereTree(trianglePrimitives(v.mesh.triangles), rest,
+                                                         SphereTreeDef{4, 1.5, 8, -0.1}));
 }
 
 void TstSphereTree::rigidMotionAndScalingDoNotDegrade()

@@ -48,7 +48,14 @@ bool leafReaches(const SphereTree& t, int node, std::span<const Vec3> pos, const
         const Vec3 &p0 = pos[n[0]], &p1 = pos[n[1]];
         Vec3 q;
         if (prims.kind == PrimitiveKind::Capsule) q = p0 + closestOnSegment(s.center, p0, p1) * (p1 - p0);
-        else q = closestPointTriangle(s.center, p0, p1, pos[n[2]]).point;
+        else {
+            // The plane first: a cross and a dot product prune most spheres off a big face.
+            const Vec3& p2 = pos[n[2]];
+            const Vec3 nrm = (p1 - p0).cross(p2 - p0);
+            const double h = nrm.dot(s.center - p0);
+            if (h * h > limit * nrm.squaredNorm()) continue;
+            q = closestPointTriangle(s.center, p0, p1, p2).point;
+        }
         if ((q - s.center).squaredNorm() <= limit) return true;
     }
     return false;

@@ -33,6 +33,8 @@ SphereTree::SphereTree(PrimitiveList primitives, std::span<const Vec3> positions
     if (def_.degradationCheckInterval < 1)
         throw DefinitionError("SphereTreeDef.degradationCheckInterval",
                               "must be >= 1, got " + std::to_string(def_.degradationCheckInterval));
+    if (!(def_.refitMargin_mm >= 0.0) || !std::isfinite(def_.refitMargin_mm))
+        throw DefinitionError("SphereTreeDef.refitMargin_mm", "must be finite and >= 0, got " + std::to_string(def_.refitMargin_mm));
     if (!(def_.rebuildDegradation >= 1.0))
         throw DefinitionError("SphereTreeDef.rebuildDegradation",
                               "must be >= 1 (1 = as built), got " + std::to_string(def_.rebuildDegradation));
@@ -144,12 +146,31 @@ void SphereTree::refitNode(int i, std::span<const Vec3> positions)
         const Vec3 c = 0.5 * (lo + hi);
         double r2 = 0;
         for (int j = 0; j < cnt; ++j) r2 = std::max(r2, (positions[nd[j]] - c).squaredNorm());
-        spheres_[i] = {c, pad(std::sqrt(r2) + prims_.radius_mm)};
+        spheres_[i] = {c, pad(std::sqrt(r2) + prims_.radius_mm) + def_.refitMargin_mm};
         sizeStale_[i] = 1;
     } else {
         const int l = first_[i];
         spheres_[i] = enclosingSphere(spheres_[l], spheres_[l + 1]);
+        spheres_[i].radius += def_.refitMargin_mm;
     }
+}
+
+bool SphereTree::stillBounds(int i, std::span<const Vec3> positions) const
+{
+    const Sphere& s = spheres_[i];
+    if (count_[i] > 0) {
+        // The padding of refitNode keeps the test conservative under rounding.
+        const double r = s.radius - prims_.radius_mm - 1e-12 * (1.0 + s.radius);
+        if (!(r >= 0)) return false;
+        const double r2 = r * r;
+        for (int j = leafNodeFirst_[i]; j < leafNodeFirst_[i + 1]; ++j)
+            if ((positions[leafNodes_[j]] - s.center).squaredNorm() > r2) return false;
+        return true;
+    }
+    const int l = first_[i];
+    for (int c = l; c <= l + 1; ++c)
+        if ((spheres_[c].center - s.center).norm() + spheres_[c].radius > s.radius - 1e-12 * (1.0 + s.radius)) return false;
+    return true;
 }
 
 void SphereTree::refit(std::span<const Vec3> positions)
@@ -167,18 +188,37 @@ void SphereTree::refit(std::span<const Vec3> positions, std::span<const std::int
     // node already marked (its ancestors are too).
     int hi = -1, marked = 0;
     std::uint8_t* dirty = dirty_.data();
+    const bool lazy = def_.refitMargin_mm > 0;
     for (const auto v : movedNodes) {
         if (v < 0 || v >= vertexCount) throw std::out_of_range("SphereTree::refit: moved node " + std::to_string(v)
                                                               + " outside [0, " + std::to_string(vertexCount) + ")");
         for (int j = vertexLeafFirst_[v]; j < vertexLeafFirst_[v + 1]; ++j) {
             int n = vertexLeaves_[j];
             hi = std::max(hi, n);
+            // Lazy: ancestors are marked only when a child's sphere really changes.
             while (n >= 0 && !dirty[n]) {
                 dirty[n] = 1;
                 ++marked;
-                n = parent_[n];
+                n = lazy ? -1 : parent_[n];
             }
         }
+    }
+    if (lazy) {
+        for (int i = hi; i >= 0 && marked > 0; --i) {
+            if (!dirty[i]) continue;
+            dirty[i] = 0;
+            --marked;
+            if (count_[i] > 0) sizeStale_[i] = 1;  // its primitives changed, bound or not
+            if (stillBounds(i, positions)) continue;
+            refitNode(i, positions);
+            ++lastRefitCount_;
+            const int p = parent_[i];
+            if (p >= 0 && !dirty[p]) {
+                dirty[p] = 1;
+                ++marked;
+            }
+        }
+        return;
     }
     // Children are stored after their parents: a reverse sweep over the marks
     // refits every child before its parent.

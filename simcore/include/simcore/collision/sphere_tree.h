@@ -23,6 +23,14 @@ struct SphereTreeDef {
     // update() measures degradation on every this many calls (>= 1): the measure
     // changes slowly and costs a pass over the primitives.
     int degradationCheckInterval = 8;
+    // > 0: lazy partial refits (mm). A refitted sphere is grown by this margin, and
+    // a partial refit recomputes a sphere only when what it bounds has left it: a
+    // leaf whose nodes moved but stay inside keeps its sphere, and a parent that
+    // still contains its changed child is not touched, so small motions (tremor, a
+    // slow pull) stop at the leaves. Spheres stay valid bounds but are looser and
+    // depend on the motion's history. 0: every listed leaf and its ancestors are
+    // recomputed exactly (equal to a full refit).
+    double refitMargin_mm = 0.0;
 };
 
 class SphereTree {
@@ -100,6 +108,7 @@ private:
     std::vector<std::uint8_t> sizeStale_;  // per node: leaf refitted since its sizes were measured
     std::vector<double> leafSize_;         // per node: Σ longest edges of a leaf's primitives, mm
     void refitNode(int node, std::span<const Vec3> positions);
+    bool stillBounds(int node, std::span<const Vec3> positions) const;
     double leafPrimitiveSize(int node, std::span<const Vec3> positions) const;
     double measureStale(std::span<const Vec3> positions);
     bool check(std::span<const Vec3> positions, bool staleOnly);
