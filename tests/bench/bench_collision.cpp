@@ -58,6 +58,7 @@ struct VariantResult {
     std::vector<EngineRecord> engines;
     int mismatches = 0;
     int borderline = 0;  // FCL counts that differ only within kBand of the reach
+    double movedA = 0, movedB = 0;  // mean vessel nodes moved per step
 };
 
 VariantResult runVariant(const QString& name, const SceneSize& size, int steps, int bruteEvery, const QStringList& engines,
@@ -79,6 +80,8 @@ VariantResult runVariant(const QString& name, const SceneSize& size, int steps, 
     using clock = std::chrono::steady_clock;
     for (int k = 0; k < steps; ++k) {
         scene.advance(k + 1);
+        out.movedA += double(scene.movedA.size()) / steps;
+        out.movedB += double(scene.movedB.size()) / steps;
         long reference[PhaseCount] = {}, bandLo[PhaseCount] = {}, bandHi[PhaseCount] = {};
         double referenceClosest = 0;
         for (std::size_t e = 0; e < out.engines.size(); ++e) {
@@ -171,7 +174,8 @@ int run(const BenchArgs& args)
             variants.append(QJsonObject{{"variant", v.name}, {"vesselNodes", v.vesselNodes},
                                         {"vesselTriangles", v.vesselTriangles}, {"threadSegments", v.threadSegments},
                                         {"forcepsTriangles", v.forcepsTriangles}, {"mismatches", v.mismatches},
-                                        {"borderline", v.borderline}});
+                                        {"borderline", v.borderline}, {"movedNodesA", v.movedA},
+                                        {"movedNodesB", v.movedB}});
             for (const auto& r : v.engines) {
                 auto row = [&](const QString& phase, double ms, qint64 contacts) {
                     QJsonObject o{{"variant", v.name}, {"engine", r.engine->name()}, {"phase", phase}, {"ms", ms}, {"steps", r.steps}};
@@ -200,7 +204,7 @@ int run(const BenchArgs& args)
         for (const auto& v : results) {
             out << "\nvariant " << v.name << ": 2 vessels x " << v.vesselNodes << " nodes / " << v.vesselTriangles
                 << " triangles, thread " << v.threadSegments << " segments, 2 forceps x " << v.forcepsTriangles
-                << " triangles\n";
+                << " triangles; vessel nodes moved per step (mean): a " << v.movedA << ", b " << v.movedB << "\n";
             out << QStringLiteral("%1").arg("phase", -22);
             for (const auto& r : v.engines) out << QStringLiteral("%1").arg(r.engine->name(), 13);
             out << QStringLiteral("%1\n").arg("contacts", 12);
