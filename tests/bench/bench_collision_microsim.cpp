@@ -17,17 +17,31 @@ const char* phaseName(int phase)
 
 namespace {
 
+double vesselMargin_mm = 0.0;  // --vessel-margin
+
 // Leaf sizes tuned on this scene: vessel faces are small and many, so big leaves
 // halve the refit for little query cost; thread segments are long and thin, so
 // one per leaf keeps their spheres tight.
+// Exact partial refits by default: lazy ones (--vessel-margin 0.01) refit a third
+// fewer instructions but the looser spheres cost the queries as much again here.
 SphereTreeDef vesselTreeDef()
 {
     SphereTreeDef d;
     d.leafSize = 8;
+    d.refitMargin_mm = vesselMargin_mm;
     return d;
 }
 
 SphereTreeDef threadTreeDef()
+{
+    SphereTreeDef d;
+    d.leafSize = 1;
+    return d;
+}
+
+// Tool faces are few and long (3 mm jaw boxes): one per leaf, so that the exact
+// face distance prunes the descent (queries.cpp, leafReaches).
+SphereTreeDef toolTreeDef()
 {
     SphereTreeDef d;
     d.leafSize = 1;
@@ -39,8 +53,8 @@ public:
     explicit MicrosimEngine(const Scene& s)
         : vesselA_(trianglePrimitives(s.vesselTriangles), s.posA, vesselTreeDef()), vesselB_(trianglePrimitives(s.vesselTriangles), s.posB, vesselTreeDef()),
           thread_(polylineCapsules(static_cast<int>(s.thread.size()), Scene::threadRadius), s.thread, threadTreeDef()),
-          forceps0_(trianglePrimitives(s.forcepsTriangles), s.forceps[0]),
-          forceps1_(trianglePrimitives(s.forcepsTriangles), s.forceps[1])
+          forceps0_(trianglePrimitives(s.forcepsTriangles), s.forceps[0], toolTreeDef()),
+          forceps1_(trianglePrimitives(s.forcepsTriangles), s.forceps[1], toolTreeDef())
     {
     }
     const char* name() const override { return "microsim"; }
@@ -54,8 +68,12 @@ public:
         long n = 0;
         switch (phase) {
         case Refit:
-            vesselA_.update(s.posA);
-            vesselB_.update(s.posB);
+            // Vessels: only the nodes the step moved (the thread slides and the tools
+            // move rigidly, so all their nodes move).
+            vesselA_.update(s.posA, s.movedA);
+            vesselB_.update(s.posB, s.movedB);
+            motion_[0] = maxDisplacement(s.prevA, s.posA, s.movedA);
+            motion_[1] = maxDisplacement(s.prevB, s.posB, s.movedB);
             thread_.update(s.thread);
             forceps0_.update(s.forceps[0]);
             forceps1_.update(s.forceps[1]);
@@ -74,8 +92,8 @@ public:
             sweptHits_.clear();
             for (std::size_t i = 0; i + 1 < s.needle.size(); ++i)
                 for (int v = 0; v < 2; ++v)
-                    querySweptSegment(*vessels[v], vprev[v], vpos[v], s.prevNeedle[i + 1], s.prevNeedle[i], s.needle[i + 1],
-                                      s.needle[i], sweptHits_);
+                    querySweptSegment(*vessels[v], vprev[v], vpos[v], motion_[v], s.prevNeedle[i + 1], s.prevNeedle[i],
+                                      s.needle[i + 1], s.needle[i], sweptHits_);
             return static_cast<long>(sweptHits_.size());
         case ThreadSelf:
             pairHits_.clear();
@@ -143,6 +161,7 @@ public:
 private:
     SphereTree vesselA_, vesselB_, thread_, forceps0_, forceps1_;
     std::unique_ptr<SphereTree> grownThread_;
+    double motion_[2] = {0, 0};  // mm, each vessel's largest node displacement this step
     std::vector<PrimitiveHit> sphereHits_;
     std::vector<SegmentHit> segmentHits_;
     std::vector<SweptHit> sweptHits_;
@@ -222,6 +241,7 @@ private:
 
 }  // namespace
 
+void setMicrosimVesselMargin(double mm) { vesselMargin_mm = mm; }
 std::unique_ptr<Engine> makeMicrosimEngine(const Scene& scene) { return std::make_unique<MicrosimEngine>(scene); }
 std::unique_ptr<Engine> makeBruteForceEngine(const Scene& scene) { return std::make_unique<BruteForceEngine>(scene); }
 
