@@ -10,6 +10,7 @@
 
 #include <QtTest>
 
+#include <array>
 #include <cmath>
 
 using namespace simcore;
@@ -88,7 +89,6 @@ void TstSutureGravity::settlesOnForcepsWithoutPenetrating()
     }
     qInfo("forceps: min clearance %.2e mm, %d nodes resting on the jaw", minClear, resting);
     QVERIFY(minClear > -0.1 * r);  // not into the jaw by more than a tenth of the thread radius
-    QEXPECT_FAIL("", "known defect: the falling tail does not come to rest on the jaw in this set-up", Abort);
     QVERIFY(resting >= 3);         // it does lie on the jaw
     // The part past the jaw hangs down on the far side.
     QVERIFY(x.back().z() < -2.0 && x.back().x() > 7.0);
@@ -132,7 +132,6 @@ void TstSutureGravity::settlesOnVesselWithoutPenetrating()
         minRadial = std::min(minRadial, std::hypot(p.y(), p.z()) - facet);
     }
     qInfo("vessel: min clearance %.2e mm, %d nodes resting on the vessel, deepest below the facet plane %.2e mm", minClear, resting, -minRadial);
-    QEXPECT_FAIL("", "known defect: node-triangle contact is discrete; the sagging thread sinks 0.34 mm into the vessel", Abort);
     QVERIFY(minRadial > -r);  // the thread's centre line never goes through the wall
     QVERIFY(minClear > -0.1 * r);
     QVERIFY(resting >= 5);
@@ -141,37 +140,59 @@ void TstSutureGravity::settlesOnVesselWithoutPenetrating()
 void TstSutureGravity::selfContactHoldsCrossing()
 {
     // One stretch of the thread held straight along x at z = 0; a later stretch
-    // held across it along y, 0.03 mm higher (contact is discrete: a stretch falling
-    // faster than a diameter per step can tunnel), with enough slack to sag 1.5 mm:
-    // it must come to rest on the lower stretch, not pass through it.
+    // of 6 mm first hangs across it along y from forceps 5.9 mm apart and 1 mm
+    // higher (sag 0.33 mm), then the forceps close in to 5 mm apart, so it falls
+    // with 1 mm of slack (a sag of 1.5 mm). It reaches the lower stretch at several thread diameters per step
+    // and must come to rest on it, not pass through it.
     for (bool contact : {true, false}) {
         Suture s;
         s.setSelfContactEnabled(contact);
         const double s1 = s.swageArc(0) + 1.0, s2 = s1 + 6.0, s3 = s2 + 5.0, s4 = s3 + 6.0;
-        s.grasp(0, s1, {0, 0, 0});
-        s.grasp(0, s2, {6, 0, 0});
-        s.grasp(0, s3, {3, -2.5, 0.03});
-        s.grasp(0, s4, {3, 2.5, 0.03});
-        for (int k = 0; k < 1500; ++k) s.step(1e-3);
-        QVERIFY(test::maxRelativeEdgeError(s) < 1e-6);
-        const auto& x = s.positions(0);
+        const double h = 1.0;
+        // The forceps take the thread where it lies and carry it to the set-up
+        // in 200 steps (the chain follows a moving leader, it is not teleported).
+        const std::array<double, 4> at{s1, s2, s3, s4};
+        const std::array<Vec3, 4> goal{Vec3(0, 0, 0), Vec3(6, 0, 0), Vec3(3, -2.95, h), Vec3(3, 2.95, h)};
+        std::array<Vec3, 4> from;
+        std::array<int, 4> c;
+        for (int j = 0; j < 4; ++j) from[j] = s.pointAt(0, at[j]), c[j] = s.grasp(0, at[j], from[j]);
         const int e1 = s.needleEdgeCount(0) + 10, e2 = e1 + 60, e3 = e2 + 50, e4 = e3 + 60;
+        const int mid = (e3 + e4) / 2;
+        double fastest = 0;  // mm per step of the upper stretch's middle before it lands
+        for (int k = 0; k < 1500; ++k) {
+            if (k < 200)
+                for (int j = 0; j < 4; ++j) s.moveHard(c[j], from[j] + (goal[j] - from[j]) * ((k + 1) / 200.0));
+            if (k >= 300 && k < 320) {
+                const double y = 2.95 - 0.45 * (k - 299) / 20.0;
+                s.moveHard(c[2], {3, -y, h});
+                s.moveHard(c[3], {3, y, h});
+            }
+            const Vec3 before = s.positions(0)[mid];
+            s.step(1e-3);
+            QVERIFY(test::maxRelativeEdgeError(s) < 1e-6);
+            if (k >= 300 && s.positions(0)[mid].z() > 0.05) fastest = std::max(fastest, (s.positions(0)[mid] - before).norm());
+        }
+        const auto& x = s.positions(0);
         double minDist = 1e9, zAtCrossing = 0;
         for (int i = e1; i < e2; ++i)
             for (int j = e3; j < e4; ++j) {
                 const auto r = closestSegmentSegment(x[i], x[i + 1], x[j], x[j + 1]);
                 if (r.distance < minDist) minDist = r.distance, zAtCrossing = r.onQ.z() - r.onP.z();
             }
-        qInfo("self-contact %d: closest approach %.4f mm, upper minus lower at it %.4f mm", int(contact), minDist, zAtCrossing);
+        qInfo("self-contact %d: fastest fall %.4f mm/step, closest approach %.4f mm, upper minus lower at it %.4f mm",
+              int(contact), fastest, minDist, zAtCrossing);
+        // The fall is fast enough to tunnel through a discrete test.
+        QVERIFY(fastest > 2.0 * s.def().diameter_mm);
         if (contact) {
-            QVERIFY(minDist > 0.9 * s.def().diameter_mm);
-            QEXPECT_FAIL("", "known defect: discrete edge-edge self-contact lets the falling stretch tunnel through", Abort);
-            QVERIFY(zAtCrossing > 0.0);
+            // Touching, at the thread diameter, with the upper stretch on top (the
+            // contact normal leans by the angle the 0.1 mm edges make as they
+            // fold over a 0.02 mm thread).
+            QVERIFY(minDist > 0.95 * s.def().diameter_mm);
+            QVERIFY(minDist < 1.05 * s.def().diameter_mm);
+            QVERIFY(zAtCrossing > 0.5 * s.def().diameter_mm);
         } else {
             // Control: without self-contact the upper stretch falls through.
-            bool below = false;
-            for (int j = e3; j < e4; ++j) below |= std::abs(x[j].y()) < 0.1 && x[j].z() < -0.5;
-            QVERIFY(below);
+            QVERIFY(zAtCrossing < -10.0 * s.def().diameter_mm);
         }
     }
 }

@@ -17,6 +17,9 @@ namespace simcore {
 
 namespace {
 
+// Inverse-mass factor of a node in contact in the length projection.
+constexpr double kContactInvMassFactor = 1e-4;
+
 Vec3 unitOr(const Vec3& v, const Vec3& fallback)
 {
     const double n = v.norm();
@@ -24,7 +27,8 @@ Vec3 unitOr(const Vec3& v, const Vec3& fallback)
 }
 
 struct Piece {
-    std::vector<Vec3> x, vel, xOld, fwd;
+    std::vector<Vec3> x, vel, xOld, fwd, start;
+    std::vector<std::uint8_t> contact;  // this step's contact pass touched the node
     std::vector<double> rest, arc, baseInvMass, invMass;
     std::vector<std::uint8_t> pinned;
     bool needle = false;
@@ -69,6 +73,10 @@ struct Suture::Impl {
     std::vector<detail::SpatialHash> triHash;
     std::vector<std::array<std::int32_t, 2>> edgeIds;  // (piece, edge) of hashed edges
     std::vector<std::uint8_t> nearPierce;              // scratch, per node of the piece in contact
+    std::vector<std::array<Vec3, 2>> edgeBoxes;        // swept box of each hashed edge
+    std::vector<std::int32_t> edgeStamp;               // pair de-duplication (items repeat over cells)
+    std::vector<std::vector<std::uint32_t>> triStamp;  // per surface, per triangle
+    std::uint32_t stampClock = 0;
 
     // ---------------------------------------------------------------- geometry
     Vec3 posed(const NeedlePose& p, int k) const { return p.position + p.orientation * needleLocal[k]; }
@@ -424,6 +432,65 @@ struct Suture::Impl {
             for (int i = 0; i <= pc.needleEdges; ++i) nearPierce[i] = 1;
     }
 
+    // Contacts are judged against the previous step's positions (xOld, contact
+    // free up to the projection's residue): a node or edge that was outside an
+    // obstacle and is now inside it, or has passed through it within this step,
+    // is put back on the side it came from. That makes contact continuous in
+    // effect (no tunnelling however far a node moves in one step) while each
+    // test stays a closest-point query.
+    void capsuleContact(Piece& pc, int i, const CapsuleObstacle& cp, double r)
+    {
+        Vec3& x = pc.x[i];
+        const Vec3& x0 = pc.xOld[i];
+        const Vec3 ab = cp.b - cp.a;
+        const double R = cp.radius + r;
+        const Vec3 q = cp.a + closestOnSegment(x, cp.a, cp.b) * ab;
+        const Vec3 q0 = cp.a + closestOnSegment(x0, cp.a, cp.b) * ab;
+        const double dist0 = (x0 - q0).norm();
+        const Vec3 n0 = unitOr(x0 - q0, Vec3::UnitZ());
+        const bool outside0 = dist0 >= R - 0.5 * r;
+        const double dist = (x - q).norm();
+        if (dist < R) {
+            Vec3 dir = unitOr(x - q, n0);
+            if (outside0 && dir.dot(n0) < 0) dir = n0;  // crossed the axis within the step
+            x = q + R * dir;
+            pc.contact[i] = 1;
+        } else if (outside0) {
+            const auto sweep = closestSegmentSegment(x0, x, cp.a, cp.b);
+            if (sweep.distance < R && (x - q).dot(n0) < 0) {  // passed right through
+                x = q + R * n0;
+                pc.contact[i] = 1;
+            }
+        }
+    }
+
+    // Node against a tissue triangle, one-sided by the face normal.
+    void triangleContact(Piece& pc, int i, const Vec3& a, const Vec3& b, const Vec3& c, double r)
+    {
+        Vec3& x = pc.x[i];
+        const Vec3& x0 = pc.xOld[i];
+        const Vec3 nt = unitOr((b - a).cross(c - a), Vec3::UnitZ());
+        const double d0 = (x0 - a).dot(nt);
+        if (d0 < -r) return;  // came from behind the face (inside the wall): not this face's business
+        const double d = (x - a).dot(nt);
+        if (d < r) {
+            // Swept: where the path first comes within r of the plane, is that over the face?
+            const double t = d0 > d ? std::clamp((d0 - r) / (d0 - d), 0.0, 1.0) : 1.0;
+            const Vec3 p = x0 + t * (x - x0);
+            const Vec3 onPlane = p - (p - a).dot(nt) * nt;
+            if (closestPointTriangle(onPlane, a, b, c).distance < 1e-9 * (1.0 + r)) {
+                x += (r - d) * nt;
+                pc.contact[i] = 1;
+                return;
+            }
+        }
+        // Near an edge or corner of the face.
+        const auto h = closestPointTriangle(x, a, b, c);
+        if (h.distance >= r) return;
+        x = h.point + r * ((x - h.point).dot(nt) >= 0 ? unitOr(x - h.point, nt) : nt);
+        pc.contact[i] = 1;
+    }
+
     void contacts()
     {
         const double r = 0.5 * def.diameter_mm;
@@ -433,13 +500,9 @@ struct Suture::Impl {
                 Vec3& x = pc.x[i];
                 for (const auto& pl : planes) {
                     const double dist = (x - pl.point).dot(pl.normal);
-                    if (dist < r) x += (r - dist) * pl.normal;
+                    if (dist < r) x += (r - dist) * pl.normal, pc.contact[i] = 1;
                 }
-                for (const auto& cp : capsules) {
-                    const Vec3 q = cp.a + closestOnSegment(x, cp.a, cp.b) * (cp.b - cp.a);
-                    const double dist = (x - q).norm();
-                    if (dist < cp.radius + r) x = q + (cp.radius + r) * unitOr(x - q, Vec3::UnitZ());
-                }
+                for (const auto& cp : capsules) capsuleContact(pc, i, cp, r);
             }
         for (int sidx = 0; sidx < int(surfaces.size()); ++sidx) {
             const auto& ref = surfaces[sidx];
@@ -452,20 +515,13 @@ struct Suture::Impl {
                 markNearPierce(p, sidx);
                 for (int i = 0; i < pc.nodeCount(); ++i) {
                     if (pc.pinned[i] || nearPierce[i]) continue;
-                    Vec3& x = pc.x[i];
                     const Vec3 ext = Vec3::Constant(r);
-                    hash.query(x - ext, x + ext, [&](std::int32_t t) {
-                        const Vec3& a = P[T[t][0]];
-                        const Vec3& b = P[T[t][1]];
-                        const Vec3& c = P[T[t][2]];
-                        const auto h = closestPointTriangle(x, a, b, c);
-                        if (h.distance >= r) return;
-                        const Vec3 nt = unitOr((b - a).cross(c - a), Vec3::UnitZ());
-                        const double side = (x - h.point).dot(nt);
-                        if (side >= 0)
-                            x = h.point + r * unitOr(x - h.point, nt);
-                        else
-                            x = h.point + r * nt;  // slightly inside the wall: back out through its face
+                    const Vec3 lo = pc.xOld[i].cwiseMin(pc.x[i]) - ext, hi = pc.xOld[i].cwiseMax(pc.x[i]) + ext;
+                    ++stampClock;
+                    hash.query(lo, hi, [&](std::int32_t t) {
+                        if (triStamp[sidx][t] == stampClock) return;
+                        triStamp[sidx][t] = stampClock;
+                        triangleContact(pc, i, P[T[t][0]], P[T[t][1]], P[T[t][2]], r);
                     });
                 }
             }
@@ -476,6 +532,7 @@ struct Suture::Impl {
     void buildTriangleHashes()
     {
         triHash.resize(surfaces.size());
+        triStamp.resize(surfaces.size());
         for (int sidx = 0; sidx < int(surfaces.size()); ++sidx) {
             const auto& ref = surfaces[sidx];
             if (!ref.collide || !ref.positions || !ref.triangles) continue;
@@ -485,6 +542,7 @@ struct Suture::Impl {
             for (const auto& t : T) mean += (P[t[1]] - P[t[0]]).norm();
             mean = T.empty() ? 1.0 : mean / double(T.size());
             triHash[sidx].reset(std::max(mean, 4.0 * def.diameter_mm), 2 * T.size());
+            triStamp[sidx].assign(T.size(), 0);
             for (int t = 0; t < int(T.size()); ++t) {
                 const Vec3 lo = P[T[t][0]].cwiseMin(P[T[t][1]]).cwiseMin(P[T[t][2]]);
                 const Vec3 hi = P[T[t][0]].cwiseMax(P[T[t][1]]).cwiseMax(P[T[t][2]]);
@@ -494,7 +552,10 @@ struct Suture::Impl {
     }
 
     // Edge-edge at the thread diameter, position-based (mass-weighted by the
-    // closest points' barycentric weights), so that loops and knots hold.
+    // closest points' barycentric weights), so that loops and knots hold. A pair
+    // whose separating direction at the previous step has reversed has passed
+    // through each other within the step: it is pushed back along the old
+    // direction, not the new one.
     void selfContacts()
     {
         const double dia = def.diameter_mm;
@@ -506,52 +567,96 @@ struct Suture::Impl {
         }
         edgeHash.reset(maxEdge + dia, 2 * total);
         edgeIds.clear();
+        edgeBoxes.clear();
+        const Vec3 pad = Vec3::Constant(0.5 * dia);
         for (int p = 0; p < int(pieces.size()); ++p) {
             const auto& pc = pieces[p];
             for (int e = 0; e < int(pc.rest.size()); ++e) {
-                const Vec3 m = 0.5 * (pc.x[e] + pc.x[e + 1]);
-                edgeHash.insert(std::int32_t(edgeIds.size()), m, m);
+                const Vec3 lo = pc.x[e].cwiseMin(pc.x[e + 1]).cwiseMin(pc.xOld[e]).cwiseMin(pc.xOld[e + 1]) - pad;
+                const Vec3 hi = pc.x[e].cwiseMax(pc.x[e + 1]).cwiseMax(pc.xOld[e]).cwiseMax(pc.xOld[e + 1]) + pad;
+                edgeHash.insert(std::int32_t(edgeIds.size()), lo, hi);
                 edgeIds.push_back({p, e});
+                edgeBoxes.push_back({lo, hi});
             }
         }
-        const double reach = 0.5 * maxEdge + dia;
+        edgeStamp.assign(edgeIds.size(), -1);
         for (int id = 0; id < int(edgeIds.size()); ++id) {
             const auto [p, e] = edgeIds[id];
             Piece& pa = pieces[p];
-            const Vec3 m = 0.5 * (pa.x[e] + pa.x[e + 1]);
-            const Vec3 ext = Vec3::Constant(reach + 0.5 * maxEdge);
-            edgeHash.query(m - ext, m + ext, [&](std::int32_t other) {
-                if (other <= id) return;
+            edgeHash.query(edgeBoxes[id][0], edgeBoxes[id][1], [&](std::int32_t other) {
+                if (other <= id || edgeStamp[other] == id) return;
+                edgeStamp[other] = id;
+                const auto& bo = edgeBoxes[other];
+                const auto& bi = edgeBoxes[id];
+                if ((bo[0].array() > bi[1].array()).any() || (bi[0].array() > bo[1].array()).any()) return;
                 const auto [q, f] = edgeIds[other];
                 if (q == p && std::abs(f - e) < 2) return;
                 if (q == p && pa.needle && e < pa.needleEdges && f < pa.needleEdges) return;
                 Piece& pb = pieces[q];
-                const auto r = closestSegmentSegment(pa.x[e], pa.x[e + 1], pb.x[f], pb.x[f + 1]);
-                if (r.distance >= dia) return;
-                const Vec3 nrm = r.distance > 1e-12
-                                     ? Vec3((r.onP - r.onQ) / r.distance)
-                                     : unitOr((pa.x[e + 1] - pa.x[e]).cross(pb.x[f + 1] - pb.x[f]), Vec3::UnitZ());
-                const double wa0 = pa.pinned[e] ? 0 : pa.baseInvMass[e], wa1 = pa.pinned[e + 1] ? 0 : pa.baseInvMass[e + 1];
-                const double wb0 = pb.pinned[f] ? 0 : pb.baseInvMass[f], wb1 = pb.pinned[f + 1] ? 0 : pb.baseInvMass[f + 1];
-                const double a0 = 1 - r.s, a1 = r.s, b0 = 1 - r.t, b1 = r.t;
-                const double den = wa0 * a0 * a0 + wa1 * a1 * a1 + wb0 * b0 * b0 + wb1 * b1 * b1;
-                if (den <= 0) return;
-                const double lam = (dia - r.distance) / den;
-                pa.x[e] += wa0 * a0 * lam * nrm;
-                pa.x[e + 1] += wa1 * a1 * lam * nrm;
-                pb.x[f] -= wb0 * b0 * lam * nrm;
-                pb.x[f + 1] -= wb1 * b1 * lam * nrm;
+                edgePair(pa, e, pb, f, dia);
             });
         }
     }
 
+    void edgePair(Piece& pa, int e, Piece& pb, int f, double dia)
+    {
+        const auto r = closestSegmentSegment(pa.x[e], pa.x[e + 1], pb.x[f], pb.x[f + 1]);
+        const auto r0 = closestSegmentSegment(pa.xOld[e], pa.xOld[e + 1], pb.xOld[f], pb.xOld[f + 1]);
+        Vec3 nrm;
+        double depth;
+        const Vec3 gapNow = r.onP - r.onQ;
+        if (r0.distance > 1e-9) {
+            const Vec3 n0 = (r0.onP - r0.onQ) / r0.distance;
+            const double g = gapNow.dot(n0);
+            const double motion = std::max({(pa.x[e] - pa.xOld[e]).norm(), (pa.x[e + 1] - pa.xOld[e + 1]).norm(),
+                                            (pb.x[f] - pb.xOld[f]).norm(), (pb.x[f + 1] - pb.xOld[f + 1]).norm()});
+            // A pair can only have passed through each other by as much as
+            // its nodes moved; a teleport (a constraint jumping far in one step)
+            // is left to the proximity test.
+            if (g < 0 && -g <= 2.0 * motion && motion < 4.0 * std::max(pa.rest[e], pb.rest[f]) && r.distance < dia + 2.0 * motion) {
+                nrm = n0;  // passed through: back along the old separation
+                depth = dia - g;
+            } else if (r.distance < dia) {
+                nrm = r.distance > 1e-12 ? Vec3(gapNow / r.distance) : n0;
+                depth = dia - r.distance;
+            } else {
+                return;
+            }
+        } else {
+            if (r.distance >= dia) return;
+            nrm = r.distance > 1e-12 ? Vec3(gapNow / r.distance)
+                                     : unitOr((pa.x[e + 1] - pa.x[e]).cross(pb.x[f + 1] - pb.x[f]), Vec3::UnitZ());
+            depth = dia - r.distance;
+        }
+        const double wa0 = pa.pinned[e] ? 0 : pa.baseInvMass[e], wa1 = pa.pinned[e + 1] ? 0 : pa.baseInvMass[e + 1];
+        const double wb0 = pb.pinned[f] ? 0 : pb.baseInvMass[f], wb1 = pb.pinned[f + 1] ? 0 : pb.baseInvMass[f + 1];
+        const double a0 = 1 - r.s, a1 = r.s, b0 = 1 - r.t, b1 = r.t;
+        const double den = wa0 * a0 * a0 + wa1 * a1 * a1 + wb0 * b0 * b0 + wb1 * b1 * b1;
+        if (den <= 0) return;
+        const double lam = depth / den;
+        pa.x[e] += wa0 * a0 * lam * nrm;
+        pa.x[e + 1] += wa1 * a1 * lam * nrm;
+        pb.x[f] -= wb0 * b0 * lam * nrm;
+        pb.x[f + 1] -= wb1 * b1 * lam * nrm;
+        pa.contact[e] |= wa0 > 0;
+        pa.contact[e + 1] |= wa1 > 0;
+        pb.contact[f] |= wb0 > 0;
+        pb.contact[f + 1] |= wb1 > 0;
+    }
+
     bool anyContact() const { return selfContact || !capsules.empty() || !planes.empty() || !surfaces.empty(); }
 
-    void projectAll()
+    // Nodes in contact weigh more in the length projection, so that it restores
+    // the edges mostly by moving the free nodes and leaves contacts nearly as
+    // the contact pass set them.
+    void projectAll(bool weighContacts)
     {
         for (int p = 0; p < int(pieces.size()); ++p) {
             auto& pc = pieces[p];
             setInvMass(pc);
+            if (weighContacts)
+                for (int i = 0; i < pc.nodeCount(); ++i)
+                    if (pc.contact[i]) pc.invMass[i] *= kContactInvMassFactor;
             detail::projectChainLengths(pc.x, pc.rest, pc.invMass, 0, pc.nodeCount() - 1, work);
             if (!needleHeld(p)) rigidifyNeedle(pc);
         }
@@ -568,25 +673,21 @@ struct Suture::Impl {
         }
         const Vec3 g = gravity ? Vec3(def.gravity_mm_per_s2 * dt * dt) : Vec3::Zero();
         const double keep = 1.0 - def.velocityDamping;
-        std::vector<std::vector<Vec3>> start(pieces.size());
-        for (int p = 0; p < int(pieces.size()); ++p) {
-            auto& pc = pieces[p];
-            start[p] = pc.x;
+        for (auto& pc : pieces) {
+            pc.start = pc.x;
+            pc.contact.assign(pc.x.size(), 0);
             for (int i = 0; i < pc.nodeCount(); ++i)
                 if (!pc.pinned[i]) pc.x[i] += keep * pc.vel[i] + g;
         }
         if (!surfaces.empty()) buildTriangleHashes();
         for (int it = 0; it < def.contactIterations; ++it) {
-            projectAll();
+            projectAll(it > 0);
             if (anyContact()) contacts();
         }
-        projectAll();
-        for (int p = 0; p < int(pieces.size()); ++p) {
-            auto& pc = pieces[p];
-            for (int i = 0; i < pc.nodeCount(); ++i) pc.vel[i] = pc.pinned[i] ? Vec3::Zero() : Vec3(pc.x[i] - start[p][i]);
-        }
+        projectAll(true);
+        for (auto& pc : pieces)
+            for (int i = 0; i < pc.nodeCount(); ++i) pc.vel[i] = pc.pinned[i] ? Vec3::Zero() : Vec3(pc.x[i] - pc.start[i]);
     }
-
     void drapeRelease()
     {
         for (int id = 0; id < int(cons.size()); ++id) {

@@ -31,7 +31,7 @@ struct SutureDef {
     // Dynamics of the free stretches (position-based, exact edge lengths).
     Vec3 gravity_mm_per_s2{0.0, 0.0, -9810.0};
     double velocityDamping = 0.1;      // fraction of the velocity removed per step, dimensionless [0, 1]
-    int contactIterations = 2;         // contact / length alternations per step (>= 1)
+    int contactIterations = 4;         // contact / length alternations per step (>= 1)
     // Soft constraints let go when the thread leaves them: pierce when the thread
     // end passes the hole, drape when the thread pulls away from the object.
     double drapeReleaseCosine = 0.2;   // release a drape when the thread's pull points this far out of its surface, dimensionless
