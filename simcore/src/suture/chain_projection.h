@@ -17,6 +17,6 @@ struct ChainProjectionWork {
 // Nodes first..last (inclusive) of x, edge i joins i and i+1 with rest[i].
 // invMass[i] == 0 pins node i. Returns the final max relative length error.
 double projectChainLengths(std::vector<Vec3>& x, const std::vector<double>& rest, const std::vector<double>& invMass,
-                           int first, int last, ChainProjectionWork& w, int maxIterations = 30, double tolerance = 1e-13);
+                           int first, int last, ChainProjectionWork& w, int maxIterations = 30, double tolerance = 1e-11);
 
 }  // namespace simcore::detail
