@@ -83,7 +83,7 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
     w.rhs.resize(m);
     w.lambda.resize(m);
     w.cp.resize(m);
-    double err = 0.0;
+    double err = 0.0, errThreeAgo = 1e300, err1 = 1e300, err2 = 1e300;
     for (int it = 0; it <= maxIterations; ++it) {
         err = 0.0;
         for (int e = 0; e < m; ++e) {
@@ -97,6 +97,10 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
             if (invMass[i] + invMass[i + 1] > 0) err = std::max(err, std::abs(c) / l);
         }
         if (err < tolerance || it == maxIterations) break;
+        // Stalled (an infeasible or badly conditioned set): stop spending
+        // iterations; the caller's fallback takes over.
+        if (it >= 8 && err > 0.9 * errThreeAgo) break;
+        errThreeAgo = err2, err2 = err1, err1 = err;
         for (int e = 0; e < m; ++e) {
             const int i = first + e;
             const double l = rest[i];
