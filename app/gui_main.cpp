@@ -28,6 +28,7 @@
 #include <QTimer>
 
 #include <cstdio>
+#include <optional>
 
 namespace {
 
@@ -204,15 +205,19 @@ int main(int argc, char** argv)
             return 1;
         }
     }
-    db::AccountRepository accounts(*database);
-    if (accounts.userCount() == 0) {
-        ui::SetupDialog setup(accounts);
-        if (setup.exec() != QDialog::Accepted) return 0;
+    std::optional<db::User> user;
+    {
+        db::AccountRepository accounts(*database);
+        if (accounts.userCount() == 0) {
+            ui::SetupDialog setup(accounts);
+            if (setup.exec() != QDialog::Accepted) return 0;
+        }
+        ui::LoginDialog login(accounts);
+        if (login.exec() != QDialog::Accepted || !login.user()) return 0;
+        user = *login.user();
     }
-    ui::LoginDialog login(accounts);
-    if (login.exec() != QDialog::Accepted || !login.user()) return 0;
-
-    ui::MainWindow window(*login.user());
+    // The window owns the database: a restore from its admin menu closes and re-opens it.
+    ui::MainWindow window(std::move(database), *user);
     window.show();
     return QApplication::exec();
 }

@@ -61,8 +61,12 @@ void TrackerSource::markStopped()
 
 void TrackerSource::clearStopped()
 {
+    // A (re)started source begins a new stream: samples emitted ahead for the last
+    // run and its horizon must not leak into the next (restart replays from zero).
     std::lock_guard lock(mutex_);
     stopped_ = false;
+    pending_.clear();
+    horizon_.store(-std::numeric_limits<double>::infinity(), std::memory_order_release);
 }
 
 }  // namespace simcore

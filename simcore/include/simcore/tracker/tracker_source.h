@@ -60,6 +60,7 @@ protected:
     void publishSample(TrackerSample s);
     void advanceHorizon(double t);
     void markStopped();
+    // Called by start(): not stopped, nothing pending, horizon back to -infinity.
     void clearStopped();
 
 private:

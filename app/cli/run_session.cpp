@@ -1,0 +1,76 @@
+#include "run_session.h"
+
+#include <curriculum/run_report.h>
+#include <simcore/version.h>
+
+#include <QFile>
+#include <QJsonDocument>
+#include <QSaveFile>
+
+namespace microsim::cli {
+
+RunTarget loadRunTarget(const std::optional<QString>& scene, const std::optional<QString>& lesson)
+{
+    RunTarget t;
+    if (lesson) {
+        t.lesson = curriculum::loadLesson(*lesson);
+        t.scene = curriculum::loadScene(t.lesson->sceneName);
+    } else {
+        t.scene = curriculum::loadScene(*scene);
+    }
+    return t;
+}
+
+simcore::RecordingHeader recordingHeader(const RunTarget& target, double dt_s, unsigned threads)
+{
+    simcore::RecordingHeader h;
+    h.programVersion = std::string(simcore::version());
+    // A built-in scene is recorded by name, a file by its path: replay loads it the same way.
+    h.sceneName = target.scene.source.startsWith(QLatin1String(":/")) ? target.scene.def.name
+                                                                        : target.scene.source.toStdString();
+    h.sceneContentHash = target.scene.contentHash.toStdString();
+    if (target.lesson) {
+        h.lessonId = target.lesson->id.toStdString();
+        h.lessonVersion = std::to_string(target.lesson->version);
+        h.lessonContentHash = target.lesson->contentHash.toStdString();
+    }
+    h.dt_s = dt_s;
+    h.threads = threads;
+    return h;
+}
+
+RunOutcome runSimulation(const RunTarget& target, const simcore::SimulationOptions& options, simcore::SampleFeed& feed,
+                         simcore::RecordingWriter* recorder)
+{
+    simcore::Simulation sim(target.scene.def, options, feed, recorder);
+    RunOutcome out;
+    out.stats = sim.run();
+    out.report = curriculum::runReport(sim, out.stats);
+    QJsonObject sceneInfo{{"name", QString::fromStdString(target.scene.def.name)},
+                          {"content_hash", QString::fromLatin1(target.scene.contentHash)}};
+    out.report.insert(QStringLiteral("scene"), sceneInfo);
+    if (target.lesson)
+        out.report.insert(QStringLiteral("lesson"), QJsonObject{{"id", target.lesson->id},
+                                                                {"version", target.lesson->version},
+                                                                {"content_hash", QString::fromLatin1(target.lesson->contentHash)}});
+    out.state = curriculum::stateDump(sim, out.stats);
+    out.stateHash = sim.stateHash();
+    return out;
+}
+
+bool writeJsonFile(const QString& path, const QJsonObject& doc, QString* error)
+{
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly)) {
+        *error = QStringLiteral("%1: cannot write: %2").arg(path, f.errorString());
+        return false;
+    }
+    f.write(QJsonDocument(doc).toJson(QJsonDocument::Compact));
+    if (!f.commit()) {
+        *error = QStringLiteral("%1: cannot write: %2").arg(path, f.errorString());
+        return false;
+    }
+    return true;
+}
+
+}  // namespace microsim::cli

@@ -1,0 +1,40 @@
+#pragma once
+// What `run` and `replay` share: the scene or lesson a run is about, and one
+// simulation run from a sample feed to its JSON report.
+#include <curriculum/lesson.h>
+#include <curriculum/scene_loader.h>
+#include <simcore/runtime/recording.h>
+#include <simcore/runtime/simulation.h>
+
+#include <QJsonObject>
+
+#include <optional>
+
+namespace microsim::cli {
+
+struct RunTarget {
+    curriculum::LoadedScene scene;
+    std::optional<curriculum::Lesson> lesson;
+};
+
+// --scene NAME|FILE or --lesson ID. Throws curriculum::LoadError.
+RunTarget loadRunTarget(const std::optional<QString>& scene, const std::optional<QString>& lesson);
+
+simcore::RecordingHeader recordingHeader(const RunTarget& target, double dt_s, unsigned threads);
+
+struct RunOutcome {
+    QJsonObject report;
+    QJsonObject state;
+    std::string stateHash;
+    simcore::LoopStats stats;
+};
+
+// Builds the simulation and runs it to the end. Throws simcore::DefinitionError
+// for a scene simcore refuses.
+RunOutcome runSimulation(const RunTarget& target, const simcore::SimulationOptions& options, simcore::SampleFeed& feed,
+                         simcore::RecordingWriter* recorder);
+
+// Writes a JSON document to a file; false with *error set when it cannot.
+bool writeJsonFile(const QString& path, const QJsonObject& doc, QString* error);
+
+}  // namespace microsim::cli

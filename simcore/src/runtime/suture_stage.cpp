@@ -1,0 +1,239 @@
+#include "suture_stage.h"
+
+#include "tissue_stage.h"
+
+#include <simcore/math/closest_points.h>
+#include <simcore/runtime/stage_runner.h>
+#include <simcore/tools/tool_geometry.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace simcore {
+
+namespace {
+
+double arcAt(const Suture& s, int piece, int segment, double t)
+{
+    const auto& rest = s.restLengths(piece);
+    double arc = 0.0;
+    for (int k = 0; k < segment; ++k) arc += rest[k];
+    return arc + t * rest[segment];
+}
+
+const char* surfaceTagName(SurfaceTag t)
+{
+    switch (t) {
+    case SurfaceTag::Outer: return "outer";
+    case SurfaceTag::Lumen: return "lumen";
+    case SurfaceTag::CutEnd: return "cut_end";
+    case SurfaceTag::ClampedEnd: return "clamped_end";
+    }
+    return "outer";
+}
+
+}  // namespace
+
+SutureStage::SutureStage(const SceneDef& scene, const Hands& hands, const TissueStage* tissue)
+    : def_(*scene.suture), hands_(hands), tissue_(tissue), name_(scene.suture->name),
+      floorZ_mm_(scene.floorZ_mm)
+{
+    def_.suture.gravity_mm_per_s2 = scene.gravity_mm_per_s2;
+    for (int v = 0; v < static_cast<int>(scene.vessels.size()); ++v)
+        if (interacts(scene, name_, scene.vessels[v].name)) vessels_.push_back(v);
+    reset();
+}
+
+void SutureStage::reset()
+{
+    suture_ = Suture(def_.suture, def_.swage_mm, def_.direction, def_.needleSide);
+    for (auto& h : holds_) h = Hold{};
+    pierceIds_.clear();
+    SutureOutput init;
+    for (int p = 0; p < suture_.pieceCount(); ++p) init.pieces.push_back(suture_.positions(p));
+    init.needleEdges = suture_.needleEdgeCount(0);
+    init.needlePresent = suture_.hasNeedle(0);
+    init.needlePose = currentNeedlePose();
+    if (!def_.heldBy.empty())
+        for (int h = 0; h < kInstrumentCount; ++h) {
+            const Hand& hand = hands_[h];
+            if (!hand.def || hand.def->name != def_.heldBy) continue;
+            // Loaded in the holder's closed jaws at its rest pose; the tracker then
+            // carries it along, and opening the jaws lets go.
+            Hold& hold = holds_[h];
+            hold.latch.update(hand.def->tool, 0.0);
+            const Pose& rest = hand.def->restPose;
+            const Quat qInv = rest.orientation.conjugate();
+            hold.needleInTool.position_mm = qInv * (init.needlePose.position - rest.position_mm);
+            hold.needleInTool.orientation = (qInv * init.needlePose.orientation).normalized();
+            hold.constraint = suture_.graspNeedle(init.needlePose);
+            hold.kind = 1;
+            init.holding[h] = 1;
+        }
+    out_.reset(init);
+}
+
+NeedlePose SutureStage::currentNeedlePose() const
+{
+    return needlePoseFromPolygon(def_.suture, suture_.positions(0), suture_.needleEdgeCount(0));
+}
+
+void SutureStage::updateEnvironment(const StepContext& ctx)
+{
+    // Surfaces follow the tissue's previous shape: the arrays stay put during this step.
+    if (tissue_) {
+        const TissueOutput& t = tissue_->output().previous();
+        for (int v : vessels_) suture_.setSurface(v, {&t.positions[v], &tissue_->mesh(v).triangles, true});
+    }
+    suture_.clearObstacles();
+    suture_.addPlane({Vec3(0.0, 0.0, floorZ_mm_), Vec3::UnitZ()});
+    for (int h = 0; h < kInstrumentCount; ++h) {
+        const Hand& hand = hands_[h];
+        const InstrumentState& st = ctx.instruments[h];
+        if (!hand.def || !hand.touchesSuture || !st.present) continue;
+        // Each jaw as a capsule along its inner face: what the thread drapes over.
+        for (bool upper : {true, false}) {
+            const JawFrame j = jawFrame(hand.def->tool, st.jaw, upper);
+            const double r = 0.5 * j.thickness_mm;
+            const Vec3 off = -r * j.inward;
+            suture_.addCapsule({toSceneFrame(st.pose, j.hinge + off), toSceneFrame(st.pose, j.tip() + off), r});
+        }
+    }
+}
+
+void SutureStage::updateHands(const StepContext& ctx, SutureOutput& out)
+{
+    const SutureOutput& prev = out_.previous();
+    for (int h = 0; h < kInstrumentCount; ++h) {
+        const Hand& hand = hands_[h];
+        if (!hand.def || !hand.touchesSuture) continue;
+        const InstrumentState& st = ctx.instruments[h];
+        Hold& hold = holds_[h];
+        const GraspLatch::Edge edge = st.valid ? hold.latch.update(hand.def->tool, st.jaw) : GraspLatch::Edge::None;
+        if (edge == GraspLatch::Edge::Grasp) {
+            const ThreadTarget target = threadTarget(hand, st, prev);
+            if (target.target == GraspTarget::Needle) {
+                Hold& other = holds_[1 - h];
+                if (other.kind == 1) {  // a hand-over: the needle leaves the other hand
+                    suture_.release(other.constraint);
+                    other.kind = 0;
+                    other.constraint = -1;
+                }
+                const NeedlePose np = currentNeedlePose();
+                const Quat qInv = st.pose.orientation.conjugate();
+                hold.needleInTool.position_mm = qInv * (np.position - st.pose.position_mm);
+                hold.needleInTool.orientation = (qInv * np.orientation).normalized();
+                hold.constraint = suture_.graspNeedle(np);
+                hold.kind = 1;
+                out.events.push_back(SimEvent{ctx.time_s, "grasp", {}}
+                                         .with("instrument", hand.def->name)
+                                         .with("object", "needle")
+                                         .with("point_mm", target.grasp.point));
+            } else if (target.target == GraspTarget::Thread) {
+                const double s = arcAt(suture_, target.piece, target.grasp.segment, target.grasp.t);
+                hold.contact_tool = target.grasp.contact_tool;
+                hold.constraint = suture_.grasp(target.piece, s, toSceneFrame(st.pose, hold.contact_tool));
+                hold.kind = 2;
+                out.events.push_back(SimEvent{ctx.time_s, "grasp", {}}
+                                         .with("instrument", hand.def->name)
+                                         .with("object", name_)
+                                         .with("arc_mm", s)
+                                         .with("point_mm", target.grasp.point));
+            }
+        } else if (edge == GraspLatch::Edge::Release && hold.kind != 0) {
+            const bool needle = hold.kind == 1;
+            suture_.release(hold.constraint);
+            hold.kind = 0;
+            hold.constraint = -1;
+            out.events.push_back(SimEvent{ctx.time_s, "release", {}}
+                                     .with("instrument", hand.def->name)
+                                     .with("object", needle ? std::string("needle") : name_));
+            if (needle && holds_[1 - h].kind != 1 && prev.activePierces == 0)
+                out.events.push_back(SimEvent{ctx.time_s, "needle_drop", {}}.with("instrument", hand.def->name));
+        }
+        if (hold.kind == 1) {
+            NeedlePose np;
+            np.position = st.pose.position_mm + st.pose.orientation * hold.needleInTool.position_mm;
+            np.orientation = (st.pose.orientation * hold.needleInTool.orientation).normalized();
+            suture_.moveNeedle(hold.constraint, np);
+        } else if (hold.kind == 2) {
+            suture_.moveHard(hold.constraint, toSceneFrame(st.pose, hold.contact_tool));
+        }
+    }
+}
+
+void SutureStage::addPierces(const StepContext& ctx, SutureOutput& out)
+{
+    if (!collision_ || !tissue_ || !suture_.hasNeedle(0)) return;
+    // A needle nobody holds does not drive itself through a wall.
+    if (holds_[0].kind != 1 && holds_[1].kind != 1) return;
+    for (const NeedleCrossing& c : collision_->previous().crossings) {
+        const auto& x = suture_.positions(0);
+        const double t = closestOnSegment(c.point, x[0], x[1]);
+        SurfaceAnchor anchor;
+        anchor.surface = c.vessel;
+        anchor.nodes = tissue_->mesh(c.vessel).triangles[c.triangle];
+        anchor.barycentric = c.barycentric;
+        pierceIds_.push_back(suture_.pierce(0, t * suture_.restLengths(0)[0], anchor));
+        // Perpendicular is ideal; the angle is between the needle's path and the face normal.
+        const double cosine = std::min(1.0, std::abs(c.direction.dot(c.normal)));
+        const double angle = std::acos(cosine) * 180.0 / 3.14159265358979323846;
+        out.events.push_back(SimEvent{ctx.time_s, c.entering ? "needle_entry" : "needle_exit", {}}
+                                 .with("object", tissue_->vesselName(c.vessel))
+                                 .with("face", std::string(surfaceTagName(tissue_->mesh(c.vessel).triangleTags[c.triangle])))
+                                 .with("triangle", double(c.triangle))
+                                 .with("point_mm", c.point)
+                                 .with("direction", c.direction)
+                                 .with("normal", c.normal)
+                                 .with("angle_error_deg", angle));
+    }
+}
+
+void SutureStage::fillOutput(const StepContext& ctx, SutureOutput& out)
+{
+    out.pieces.resize(suture_.pieceCount());
+    for (int p = 0; p < suture_.pieceCount(); ++p) out.pieces[p] = suture_.positions(p);
+    out.needleEdges = suture_.needleEdgeCount(0);
+    out.needlePresent = suture_.hasNeedle(0);
+    out.needlePose = currentNeedlePose();
+    out.tissueForces = suture_.tissueForces();
+    for (int h = 0; h < kInstrumentCount; ++h) out.holding[h] = holds_[h].kind;
+    out.activePierces = 0;
+    for (int id : pierceIds_) out.activePierces += suture_.constraint(id).active ? 1 : 0;
+    for (const SutureEvent& e : suture_.events()) {
+        switch (e.kind) {
+        case SutureEvent::Kind::Break:
+            out.events.push_back(SimEvent{ctx.time_s, "thread_break", {}}
+                                     .with("object", name_)
+                                     .with("tension_n", e.tension_uN * 1e-6)
+                                     .with("point_mm", e.position));
+            break;
+        case SutureEvent::Kind::SlidOut:
+            out.events.push_back(SimEvent{ctx.time_s, "thread_slid_out", {}}.with("object", name_).with("point_mm", e.position));
+            break;
+        case SutureEvent::Kind::DrapeReleased: break;  // internal bookkeeping of the thread's rest
+        }
+    }
+}
+
+void SutureStage::step(const StepContext& ctx)
+{
+    SutureOutput& out = out_.current();
+    out.events.clear();
+    updateEnvironment(ctx);
+    updateHands(ctx, out);
+    addPierces(ctx, out);
+    suture_.step(ctx.dt_s);
+    fillOutput(ctx, out);
+}
+
+std::uint64_t SutureStage::stateHash() const
+{
+    std::uint64_t h = hashBytes(nullptr, 0);
+    for (int p = 0; p < suture_.pieceCount(); ++p)
+        h = hashBytes(suture_.positions(p).data(), suture_.positions(p).size() * sizeof(Vec3), h);
+    for (const auto& hold : holds_) h = hashBytes(&hold.kind, sizeof hold.kind, h);
+    return h;
+}
+
+}  // namespace simcore

@@ -1,0 +1,58 @@
+#pragma once
+// The needle and thread: taken and moved by the instruments, piercing the
+// vessels where the collision stage saw the needle tip cross a surface,
+// resting on the jaws and the mat, pulling on the tissue it passes through.
+#include "hands.h"
+#include "stage_outputs.h"
+
+#include <simcore/runtime/double_buffered.h>
+#include <simcore/runtime/stage.h>
+
+namespace simcore {
+
+class TissueStage;
+
+class SutureStage final : public Stage {
+public:
+    // tissue may be null (a scene without vessels).
+    SutureStage(const SceneDef& scene, const Hands& hands, const TissueStage* tissue);
+    // Where the needle tip crossed surfaces, once the collision stage exists (none: no piercing).
+    void connect(const DoubleBuffered<CollisionOutput>* collision) { collision_ = collision; }
+    std::string_view name() const override { return "suture"; }
+    void attach(const StepPhase& phase) override { out_.attach(&phase); }
+    void step(const StepContext& ctx) override;
+    void flip() override { out_.flip(); }
+    void reset() override;
+    std::uint64_t stateHash() const override;
+
+    const DoubleBuffered<SutureOutput>& output() const { return out_; }
+    const SutureObjectDef& def() const { return def_; }
+
+private:
+    struct Hold {
+        GraspLatch latch;
+        int kind = 0;          // 0 nothing, 1 needle, 2 thread (SutureOutput::holding)
+        int constraint = -1;
+        Pose needleInTool;     // needle: its pose in the tool frame
+        Vec3 contact_tool = Vec3::Zero();  // thread: held point, tool frame
+    };
+    void updateEnvironment(const StepContext& ctx);
+    void updateHands(const StepContext& ctx, SutureOutput& out);
+    void addPierces(const StepContext& ctx, SutureOutput& out);
+    void fillOutput(const StepContext& ctx, SutureOutput& out);
+    NeedlePose currentNeedlePose() const;
+
+    SutureObjectDef def_;
+    Hands hands_;
+    const TissueStage* tissue_;
+    const DoubleBuffered<CollisionOutput>* collision_ = nullptr;
+    std::vector<int> vessels_;  // vessels the thread interacts with
+    std::string name_;
+    double floorZ_mm_;
+    Suture suture_;
+    std::array<Hold, kInstrumentCount> holds_;
+    std::vector<int> pierceIds_;
+    DoubleBuffered<SutureOutput> out_;
+};
+
+}  // namespace simcore

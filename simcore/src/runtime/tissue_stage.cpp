@@ -1,0 +1,234 @@
+#include "tissue_stage.h"
+
+#include <simcore/runtime/stage_runner.h>
+#include <simcore/tools/tool_geometry.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace simcore {
+
+namespace {
+
+// Settling the rest shape under gravity once, with the converged reference
+// solver, so a scene starts at equilibrium instead of sagging in its first second.
+MassSpringState settle(const MassSpringTemplate& mesh, const Vec3& gravity)
+{
+    MassSpringState s = restState(mesh);
+    NewtonSolver newton(mesh, gravity);
+    newton.solve(s, 1e-10, 60);
+    for (auto& v : s.velocities) v.setZero();
+    return s;
+}
+
+bool finite(const std::vector<Vec3>& x)
+{
+    for (const Vec3& p : x)
+        if (!p.allFinite()) return false;
+    return true;
+}
+
+}  // namespace
+
+TissueStage::TissueStage(const SceneDef& scene, const Hands& hands)
+    : hands_(hands), solverDef_(scene.tissue), gravity_(scene.gravity_mm_per_s2)
+{
+    for (const auto& vd : scene.vessels) {
+        Vessel v;
+        v.name = vd.name;
+        v.def = vd.vessel;
+        v.built = buildVessel(vd.vessel);
+        v.settled = settle(v.built.mesh, scene.gravity_mm_per_s2);
+        v.state = v.settled;
+        vessels_.push_back(std::move(v));
+    }
+    // Solvers keep a pointer to their mesh: reset() makes them once the vector is final.
+    reset();
+}
+
+void TissueStage::reset()
+{
+    TissueOutput init;
+    for (auto& v : vessels_) {
+        // A fresh solver: warm starts and predictors carry history that a restarted
+        // attempt must not inherit.
+        v.solver = makeQuasiStaticSolver(solverDef_.solver, v.built.mesh, gravity_);
+        v.state = v.settled;
+        v.state.externalForces.assign(v.state.positions.size(), Vec3::Zero());
+        v.lastForces = v.state.externalForces;
+        v.awake = false;
+        init.positions.push_back(v.state.positions);
+        init.held.push_back(v.state.held);
+        init.awake.push_back(0);
+    }
+    for (auto& g : grips_) g = Grip{};
+    out_.reset(init);
+}
+
+void TissueStage::applyGrips(const StepContext& ctx, std::vector<std::uint8_t>& touched, TissueOutput& out)
+{
+    for (int h = 0; h < kInstrumentCount; ++h) {
+        const Hand& hand = hands_[h];
+        if (!hand.def || hand.vessels.empty()) continue;
+        const InstrumentState& st = ctx.instruments[h];
+        Grip& grip = grips_[h];
+        // An invalid tracker holds still (its last pose) and its jaws stay as they were.
+        const GraspLatch::Edge edge = st.valid ? grip.latch.update(hand.def->tool, st.jaw) : GraspLatch::Edge::None;
+        if (edge == GraspLatch::Edge::Grasp) {
+            static const SutureOutput noSuture;
+            const ThreadTarget target = threadTarget(hand, st, suture_ ? suture_->previous() : noSuture);
+            if (target.target == GraspTarget::Tissue) {
+                for (int v : hand.vessels) {
+                    Vessel& ves = vessels_[v];
+                    auto picked = selectGraspNodes(hand.def->tool, st.pose, st.jaw, ves.state.positions);
+                    int taken = 0;
+                    for (auto g : picked) {
+                        if (ves.state.constrained(ves.built.mesh, g.node)) continue;
+                        // Held where the jaws found it: snapping a bite of wall onto the
+                        // jaws' mid-plane in one step would tear it.
+                        g.contact_tool = toToolFrame(st.pose, ves.state.positions[g.node]);
+                        ves.state.held[g.node] = 1;
+                        grip.nodes.emplace_back(v, g);
+                        ++taken;
+                    }
+                    if (taken > 0) {
+                        touched[v] = 1;
+                        out.events.push_back(SimEvent{ctx.time_s, "grasp", {}}
+                                                 .with("instrument", hand.def->name)
+                                                 .with("object", ves.name)
+                                                 .with("nodes", double(taken))
+                                                 .with("point_mm", st.pose.position_mm));
+                    }
+                }
+            }
+        } else if (edge == GraspLatch::Edge::Release && !grip.nodes.empty()) {
+            std::vector<std::uint8_t> released(vessels_.size(), 0);
+            for (const auto& [v, g] : grip.nodes) {
+                vessels_[v].state.held[g.node] = 0;
+                released[v] = 1;
+                touched[v] = 1;
+            }
+            for (std::size_t v = 0; v < vessels_.size(); ++v)
+                if (released[v])
+                    out.events.push_back(SimEvent{ctx.time_s, "release", {}}
+                                             .with("instrument", hand.def->name)
+                                             .with("object", vessels_[v].name));
+            grip.nodes.clear();
+        }
+        for (const auto& [v, g] : grip.nodes) {
+            Vec3& x = vessels_[v].state.positions[g.node];
+            const Vec3 target = heldPosition(st.pose, g);
+            if (target != x) touched[v] = 1;
+            x = target;
+        }
+    }
+}
+
+void TissueStage::applyPokes(const StepContext& ctx, std::vector<std::vector<std::int32_t>>& poked,
+                             std::vector<std::uint8_t>& touched)
+{
+    for (int h = 0; h < kInstrumentCount; ++h) {
+        const Hand& hand = hands_[h];
+        if (!hand.def || hand.vessels.empty() || !ctx.instruments[h].present) continue;
+        const InstrumentState& st = ctx.instruments[h];
+        for (int v : hand.vessels) {
+            Vessel& ves = vessels_[v];
+            for (const PokedNode& p : pokeNodes(hand.def->tool, st.pose, st.jaw, ves.state.positions)) {
+                if (ves.state.constrained(ves.built.mesh, p.node)) continue;
+                ves.state.positions[p.node] = p.position;
+                ves.state.held[p.node] = 1;  // for this step's solve only
+                poked[v].push_back(p.node);
+                touched[v] = 1;
+            }
+        }
+    }
+}
+
+bool TissueStage::applyForces(int v)
+{
+    Vessel& ves = vessels_[v];
+    auto& f = ves.state.externalForces;
+    std::fill(f.begin(), f.end(), Vec3::Zero());
+    if (suture_)
+        for (const TissueForce& tf : suture_->previous().tissueForces)
+            if (tf.surface == v && tf.node >= 0 && tf.node < static_cast<std::int32_t>(f.size())) f[tf.node] += tf.force_uN;
+    // A thread holding steady still changes its force by rounding: only a change
+    // above a nanonewton wakes the vessel.
+    bool changed = false;
+    for (std::size_t i = 0; i < f.size() && !changed; ++i) changed = (f[i] - ves.lastForces[i]).cwiseAbs().maxCoeff() > 1e-3;
+    return changed;
+}
+
+double TissueStage::maxStrain(const Vessel& ves) const
+{
+    const auto& m = ves.built.mesh;
+    double worst = 0.0;
+    for (std::size_t l = 0; l < m.links.size(); ++l) {
+        if (ves.state.broken[l]) continue;
+        const double len = (ves.state.positions[m.links[l][0]] - ves.state.positions[m.links[l][1]]).norm();
+        worst = std::max(worst, len / m.restLengths[l] - 1.0);
+    }
+    return worst;
+}
+
+void TissueStage::step(const StepContext& ctx)
+{
+    TissueOutput& out = out_.current();
+    out.events.clear();
+    out.maxStrain = 0.0;
+    std::vector<std::uint8_t> touched(vessels_.size(), 0);
+    std::vector<std::vector<std::int32_t>> poked(vessels_.size());
+    applyGrips(ctx, touched, out);
+    applyPokes(ctx, poked, touched);
+    out.positions.resize(vessels_.size());
+    out.held.resize(vessels_.size());
+    out.awake.assign(vessels_.size(), 0);
+    for (int v = 0; v < static_cast<int>(vessels_.size()); ++v) {
+        Vessel& ves = vessels_[v];
+        if (applyForces(v)) touched[v] = 1;
+        if (touched[v] || ves.awake) {
+            const std::vector<Vec3> before = ves.state.positions;
+            ves.solver->step(ves.state, solverDef_.iterationsPerStep);
+            if (!finite(ves.state.positions)) {
+                // Never hand a non-finite shape on: keep the last good one and say so;
+                // the attempt is then unfit for assessment.
+                ves.state.positions = before;
+                out.events.push_back(SimEvent{ctx.time_s, "numerical_recovery", {}}.with("object", ves.name));
+            }
+            double motion = 0.0;
+            for (std::size_t i = 0; i < before.size(); ++i) motion = std::max(motion, (ves.state.positions[i] - before[i]).norm());
+            ves.awake = touched[v] || motion > solverDef_.sleepMotion_mm;
+            ves.lastForces = ves.state.externalForces;
+            for (const TissueEvent& e : ves.solver->events()) {
+                if (e.kind == TissueEvent::Kind::OverStrain)
+                    out.events.push_back(SimEvent{ctx.time_s, "tissue_over_strain", {}}
+                                             .with("object", ves.name)
+                                             .with("link", double(e.link))
+                                             .with("strain", e.strain));
+                else if (e.kind == TissueEvent::Kind::Tear)
+                    out.events.push_back(SimEvent{ctx.time_s, "tissue_tear", {}}
+                                             .with("object", ves.name)
+                                             .with("link", double(e.link))
+                                             .with("strain", e.strain));
+            }
+            out.awake[v] = 1;
+        }
+        for (std::int32_t n : poked[v]) ves.state.held[n] = 0;
+        out.maxStrain = std::max(out.maxStrain, maxStrain(ves));
+        out.positions[v] = ves.state.positions;
+        out.held[v] = ves.state.held;
+    }
+}
+
+std::uint64_t TissueStage::stateHash() const
+{
+    std::uint64_t h = hashBytes(nullptr, 0);
+    for (const auto& v : vessels_) {
+        h = hashBytes(v.state.positions.data(), v.state.positions.size() * sizeof(Vec3), h);
+        h = hashBytes(v.state.held.data(), v.state.held.size(), h);
+        h = hashBytes(v.state.broken.data(), v.state.broken.size(), h);
+    }
+    return h;
+}
+
+}  // namespace simcore

@@ -1,0 +1,149 @@
+// `microsim-cli run` and `replay` used as scripts use them: the JSON document's
+// keys, identical results on one thread and on threaded stages, a recording
+// that replays to the same document, the dumped state, and clear refusals.
+#include "cli_runner.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QtTest>
+
+class TstCliRun : public QObject {
+    Q_OBJECT
+private slots:
+    void scriptedRunPrintsTheDocument();
+    void threadedRunAndReplayAreIdentical();
+    void dumpStateHoldsEveryObject();
+    void badArgumentsAreRefused();
+    void badSceneFileIsNamed();
+};
+
+namespace {
+
+const QString kScript = QStringLiteral(MICROSIM_SOURCE_DIR "/tests/data/scripts/grab-lift-poke.json");
+
+QJsonObject parse(const CliResult& r)
+{
+    QJsonParseError e{};
+    const QJsonDocument d = QJsonDocument::fromJson(r.out, &e);
+    if (e.error != QJsonParseError::NoError) qWarning() << "not JSON:" << r.out.left(400) << r.err;
+    return d.object();
+}
+
+QStringList scriptedRun(const QStringList& extra = {})
+{
+    return QStringList{QStringLiteral("run"), QStringLiteral("--scene"), QStringLiteral("vessel-handling"),
+                       QStringLiteral("--script"), kScript, QStringLiteral("--seconds"), QStringLiteral("4"),
+                       QStringLiteral("--json")}
+           + extra;
+}
+
+}  // namespace
+
+void TstCliRun::scriptedRunPrintsTheDocument()
+{
+    const CliResult r = runCli(scriptedRun());
+    QCOMPARE(r.exitCode, 0);
+    const QJsonObject o = parse(r);
+    for (const char* key : {"metrics", "events", "state_hash", "steps", "valid", "invalid_reasons"}) QVERIFY2(o.contains(key), key);
+    QCOMPARE(o.value("steps").toInt(), 4000);
+    QCOMPARE(o.value("valid").toBool(), true);
+    QVERIFY(o.value("invalid_reasons").toArray().isEmpty());
+    QCOMPARE(o.value("state_hash").toString().size(), 16);
+    const QJsonObject m = o.value("metrics").toObject();
+    QCOMPARE(m.value("time_s").toDouble(), 4.0);
+    QVERIFY(m.value("path_length_left_mm").toDouble() > 2.5);
+    const QJsonArray ev = o.value("events").toArray();
+    QVERIFY(!ev.isEmpty());
+    double last = 0.0;
+    int grasps = 0;
+    for (const QJsonValue& v : ev) {
+        const QJsonObject e = v.toObject();
+        QVERIFY(e.contains("t") && e.contains("type"));
+        QVERIFY(e.value("t").toDouble() >= last);  // in step order
+        last = e.value("t").toDouble();
+        if (e.value("type").toString() == QLatin1String("grasp")) {
+            ++grasps;
+            QCOMPARE(e.value("instrument").toString(), QStringLiteral("forceps_left"));
+            QCOMPARE(e.value("object").toString(), QStringLiteral("vessel_a"));
+        }
+    }
+    QCOMPARE(grasps, 1);
+}
+
+void TstCliRun::threadedRunAndReplayAreIdentical()
+{
+    QTemporaryDir dir;
+    const QString rec = dir.filePath(QStringLiteral("attempt.msimrec"));
+    const CliResult one = runCli(scriptedRun({QStringLiteral("--record"), rec}));
+    const CliResult three = runCli(scriptedRun({QStringLiteral("--threads"), QStringLiteral("3")}));
+    QCOMPARE(one.exitCode, 0);
+    QCOMPARE(three.exitCode, 0);
+    QCOMPARE(parse(three), parse(one));
+    const CliResult replay = runCli({QStringLiteral("replay"), rec, QStringLiteral("--json")});
+    QCOMPARE(replay.exitCode, 0);
+    QCOMPARE(parse(replay), parse(one));
+    QVERIFY(replay.err.isEmpty());
+}
+
+void TstCliRun::dumpStateHoldsEveryObject()
+{
+    QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("state.json"));
+    const CliResult r = runCli({QStringLiteral("run"), QStringLiteral("--scene"), QStringLiteral("vessel-handling"),
+                                QStringLiteral("--seconds"), QStringLiteral("0.05"), QStringLiteral("--dump-state"), out});
+    QCOMPARE(r.exitCode, 0);
+    QFile f(out);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QJsonObject state = QJsonDocument::fromJson(f.readAll()).object();
+    const QJsonArray nodes = state.value("objects").toObject().value("vessel_a").toArray();
+    QCOMPARE(nodes.size(), 2 * 30 * 24);  // hulls x rings x nodes per ring of the scene file
+    // The clamped first ring stays at the scene's origin plane x = -6 mm.
+    QCOMPARE(nodes.first().toArray().size(), 3);
+    QCOMPARE(nodes.first().toArray().at(0).toDouble(), -6.0);
+}
+
+void TstCliRun::badArgumentsAreRefused()
+{
+    struct Case {
+        QStringList args;
+        const char* says;
+    };
+    const QList<Case> cases = {
+        {{"run", "--seconds", "1"}, "exactly one of --scene and --lesson"},
+        {{"run", "--scene", "vessel-handling"}, "needs --seconds"},
+        {{"run", "--scene", "vessel-handling", "--seconds", "-2"}, "--seconds"},
+        {{"run", "--scene", "vessel-handling", "--seconds", "1", "--threads", "0"}, "--threads"},
+        {{"run", "--scene", "vessel-handling", "--igtl", "localhost:18944"}, "needs --seconds"},
+        {{"run", "--scene", "no-such-scene", "--seconds", "1"}, "no-such-scene"},
+        {{"run", "--scene", "vessel-handling", "--script", "/nonexistent/s.json"}, "/nonexistent/s.json"},
+        {{"replay", "/nonexistent/r.msimrec"}, "/nonexistent/r.msimrec"},
+    };
+    for (const Case& c : cases) {
+        const CliResult r = runCli(c.args);
+        QVERIFY2(r.exitCode == 2, qPrintable(c.args.join(' ') + " gave " + QString::number(r.exitCode)));
+        QVERIFY2(r.out.isEmpty(), qPrintable(c.args.join(' ')));
+        QVERIFY2(QString::fromUtf8(r.err).contains(QLatin1String(c.says)), qPrintable(c.args.join(' ') + ": " + r.err));
+    }
+}
+
+void TstCliRun::badSceneFileIsNamed()
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("scene.json"));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(R"({"format_version": 1, "name": "x", "objects": [
+        {"name": "v", "type": "vessel"},
+        {"name": "f", "type": "instrument", "tool": "forceps", "hand": "left"}],
+        "interactions": [{"a": "f", "b": "ghost"}]})");
+    f.close();
+    const CliResult r = runCli({QStringLiteral("run"), QStringLiteral("--scene"), path, QStringLiteral("--seconds"), QStringLiteral("1")});
+    QCOMPARE(r.exitCode, 2);
+    const QString err = QString::fromUtf8(r.err);
+    QVERIFY2(err.contains(path) && err.contains(QLatin1String("interactions[0].b")) && err.contains(QLatin1String("ghost")), qPrintable(err));
+}
+
+QTEST_GUILESS_MAIN(TstCliRun)
+#include "tst_cli_run.moc"
