@@ -1,6 +1,7 @@
 // microsim: the Qt Widgets shell. Wiring only: open the database, sign in, show
 // the main window; or, with --scene, the login-free viewing mode (no database,
 // no dialog) for documentation, demonstrations and tests.
+#include <curriculum/autopilot_loader.h>
 #include <curriculum/load_error.h>
 #include <curriculum/scene_loader.h>
 #include <db/account_repository.h>
@@ -8,6 +9,7 @@
 #include <db/errors.h>
 #include <db/log_file.h>
 #include <simcore/definition_error.h>
+#include <simcore/runtime/simulation.h>
 #include <ui/damaged_database_dialog.h>
 #include <ui/hud/hud_panel.h>
 #include <ui/hud/viewer_window.h>
@@ -16,6 +18,7 @@
 #include <ui/setup_dialog.h>
 #include <ui/translations.h>
 #include <ui/viewport/instrument_input.h>
+#include <ui/viewport/runtime_snapshot_source.h>
 #include <ui/viewport/static_snapshot_source.h>
 #include <ui/viewport/viewport_widget.h>
 
@@ -40,10 +43,13 @@ struct ViewingOptions {
     int frames = 120;
     bool fpsReport = false;
     bool animate = false;
+    QString autopilot;  // non-empty: simulate in real time, driven by this autopilot
     double eyeSeparation_mm = -1, convergence_mm = -1;
 };
 
 void printErr(const QString& s) { std::fprintf(stderr, "%s\n", qPrintable(s)); }
+
+int showViewer(const ViewingOptions& o, ui::SnapshotSource& source, ui::StaticSnapshotSource* editable);
 
 // Renders the scene at rest with both instruments; after N displayed frames saves
 // the last one and/or prints the fps report, then quits.
@@ -68,11 +74,47 @@ int runViewingMode(const ViewingOptions& o)
 
     ui::StaticSnapshotSource source(std::move(snapshot));
     source.setAnimated(o.animate);
+    return showViewer(o, source, &source);
+}
+
+// The scene simulated in real time, the instruments driven by an autopilot; the
+// viewport draws the runtime's newest snapshot.
+int runSimulatedView(const ViewingOptions& o)
+{
+    try {
+        const curriculum::LoadedScene scene = curriculum::loadScene(o.scene);
+        curriculum::LoadedAutopilot pilot = curriculum::loadAutopilot(o.autopilot);
+        simcore::AutopilotFeed feed(*pilot.pilot);
+        simcore::SimulationOptions so;
+        so.loop.realtime = true;
+        so.mode = simcore::StageMode::Threaded;
+        simcore::Simulation sim(scene.def, so, feed);
+        feed.attach(sim);
+        ui::RuntimeSnapshotSource source(sim.loop().snapshots());
+        sim.loop().start();
+        const int rc = showViewer(o, source, nullptr);
+        sim.loop().stop();
+        sim.loop().join();
+        return rc;
+    } catch (const curriculum::LoadError& e) {
+        printErr(QApplication::translate("main", "The scene or autopilot cannot be loaded: %1").arg(e.message()));
+        return 1;
+    } catch (const simcore::DefinitionError& e) {
+        printErr(QApplication::translate("main", "The scene is invalid: %1").arg(QString::fromUtf8(e.what())));
+        return 1;
+    }
+}
+
+// The viewer window around a snapshot source; with --screenshot or --fps-report it
+// renders the requested frames, reports and quits.
+int showViewer(const ViewingOptions& o, ui::SnapshotSource& source, ui::StaticSnapshotSource* editable)
+{
     ui::ViewerWindow window;
     ui::ViewportWidget* viewport = window.viewport();
     viewport->setFixedSize(o.size);
     viewport->setSnapshotSource(&source);
-    QObject::connect(viewport->instrumentInput(), &ui::InstrumentInput::command, &source, &ui::StaticSnapshotSource::apply);
+    if (editable)
+        QObject::connect(viewport->instrumentInput(), &ui::InstrumentInput::command, editable, &ui::StaticSnapshotSource::apply);
     QObject::connect(viewport, &ui::ViewportWidget::stereoFallback, [](const QString& m) { printErr(m); });
     if (o.eyeSeparation_mm >= 0) viewport->setEyeSeparation(o.eyeSeparation_mm);
     if (o.convergence_mm > 0) viewport->setConvergenceDistance(o.convergence_mm);
@@ -168,11 +210,8 @@ int main(int argc, char** argv)
     db::installLogFile();
 
     if (parser.isSet(sceneOption)) {
-        if (parser.isSet(autopilotOption)) {
-            printErr(QApplication::translate("main", "--autopilot is not available yet: this build has no simulation runtime."));
-            return 3;
-        }
         ViewingOptions o;
+        o.autopilot = parser.value(autopilotOption);
         o.scene = parser.value(sceneOption);
         const auto mode = ui::stereoModeFromName(parser.value(stereoOption));
         const QRegularExpressionMatch size = QRegularExpression(QStringLiteral("^(\\d+)x(\\d+)$")).match(parser.value(sizeOption));
@@ -189,7 +228,7 @@ int main(int argc, char** argv)
         o.animate = parser.isSet(animateOption);
         if (parser.isSet(eyeOption)) o.eyeSeparation_mm = parser.value(eyeOption).toDouble();
         if (parser.isSet(convOption)) o.convergence_mm = parser.value(convOption).toDouble();
-        return runViewingMode(o);
+        return o.autopilot.isEmpty() ? runViewingMode(o) : runSimulatedView(o);
     }
 
     const QString path = parser.isSet(dbOption) ? parser.value(dbOption) : db::Database::defaultPath();

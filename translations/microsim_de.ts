@@ -69,12 +69,12 @@
         <translation>Innerhalb von 3 Minuten wurde kein Bild gezeichnet.</translation>
     </message>
     <message>
-        <source>--autopilot is not available yet: this build has no simulation runtime.</source>
-        <translation>--autopilot ist noch nicht verfügbar: diese Version enthält keine Simulationslaufzeit.</translation>
-    </message>
-    <message>
         <source>Invalid --stereo, --size or --frames value.</source>
         <translation>Ungültiger Wert für --stereo, --size oder --frames.</translation>
+    </message>
+    <message>
+        <source>The scene or autopilot cannot be loaded: %1</source>
+        <translation>Die Szene oder der Autopilot kann nicht geladen werden: %1</translation>
     </message>
 </context>
 <context>
@@ -605,7 +605,9 @@ Die Datenbank wurde nicht verändert.</translation>
     <message numerus="yes">
         <source>The screen now locks after %n minute(s) without input.</source>
         <translation>
-            <numerusform>Der Bildschirm wird jetzt nach %n Minute ohne Eingabe gesperrt.</numerusform><numerusform>Der Bildschirm wird jetzt nach %n Minuten ohne Eingabe gesperrt.</numerusform></translation>
+            <numerusform>Der Bildschirm wird jetzt nach %n Minute ohne Eingabe gesperrt.</numerusform>
+            <numerusform>Der Bildschirm wird jetzt nach %n Minuten ohne Eingabe gesperrt.</numerusform>
+        </translation>
     </message>
     <message>
         <source>The setting could not be changed: %1</source>
@@ -657,7 +659,9 @@ Die Datenbank wurde nicht verändert.</translation>
     <message numerus="yes">
         <source>The password needs at least %n characters.</source>
         <translation>
-            <numerusform>Das Passwort braucht mindestens %n Zeichen.</numerusform><numerusform>Das Passwort braucht mindestens %n Zeichen.</numerusform></translation>
+            <numerusform>Das Passwort braucht mindestens %n Zeichen.</numerusform>
+            <numerusform>Das Passwort braucht mindestens %n Zeichen.</numerusform>
+        </translation>
     </message>
     <message>
         <source>The two passwords differ.</source>
@@ -709,7 +713,9 @@ Die Datenbank wurde nicht verändert.</translation>
     <message numerus="yes">
         <source>The password needs at least %n characters.</source>
         <translation>
-            <numerusform>Das Passwort braucht mindestens %n Zeichen.</numerusform><numerusform>Das Passwort braucht mindestens %n Zeichen.</numerusform></translation>
+            <numerusform>Das Passwort braucht mindestens %n Zeichen.</numerusform>
+            <numerusform>Das Passwort braucht mindestens %n Zeichen.</numerusform>
+        </translation>
     </message>
     <message>
         <source>The two new passwords differ.</source>

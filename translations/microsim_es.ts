@@ -69,12 +69,12 @@
         <translation>No se dibujó ningún fotograma en 3 minutos.</translation>
     </message>
     <message>
-        <source>--autopilot is not available yet: this build has no simulation runtime.</source>
-        <translation>--autopilot aún no está disponible: esta versión no incluye el motor de simulación.</translation>
-    </message>
-    <message>
         <source>Invalid --stereo, --size or --frames value.</source>
         <translation>Valor no válido para --stereo, --size o --frames.</translation>
+    </message>
+    <message>
+        <source>The scene or autopilot cannot be loaded: %1</source>
+        <translation>No se puede cargar la escena o el piloto automático: %1</translation>
     </message>
 </context>
 <context>
@@ -605,7 +605,9 @@ La base de datos no se ha modificado.</translation>
     <message numerus="yes">
         <source>The screen now locks after %n minute(s) without input.</source>
         <translation>
-            <numerusform>La pantalla se bloqueará ahora tras %n minuto sin actividad.</numerusform><numerusform>La pantalla se bloqueará ahora tras %n minutos sin actividad.</numerusform></translation>
+            <numerusform>La pantalla se bloqueará ahora tras %n minuto sin actividad.</numerusform>
+            <numerusform>La pantalla se bloqueará ahora tras %n minutos sin actividad.</numerusform>
+        </translation>
     </message>
     <message>
         <source>The setting could not be changed: %1</source>
@@ -657,7 +659,9 @@ La base de datos no se ha modificado.</translation>
     <message numerus="yes">
         <source>The password needs at least %n characters.</source>
         <translation>
-            <numerusform>La contraseña necesita al menos %n carácter.</numerusform><numerusform>La contraseña necesita al menos %n caracteres.</numerusform></translation>
+            <numerusform>La contraseña necesita al menos %n carácter.</numerusform>
+            <numerusform>La contraseña necesita al menos %n caracteres.</numerusform>
+        </translation>
     </message>
     <message>
         <source>The two passwords differ.</source>
@@ -709,7 +713,9 @@ La base de datos no se ha modificado.</translation>
     <message numerus="yes">
         <source>The password needs at least %n characters.</source>
         <translation>
-            <numerusform>La contraseña necesita al menos %n carácter.</numerusform><numerusform>La contraseña necesita al menos %n caracteres.</numerusform></translation>
+            <numerusform>La contraseña necesita al menos %n carácter.</numerusform>
+            <numerusform>La contraseña necesita al menos %n caracteres.</numerusform>
+        </translation>
     </message>
     <message>
         <source>The two new passwords differ.</source>

@@ -1,8 +1,12 @@
-// `microsim-cli replay FILE [--json]`: re-runs a recording's consumed samples
+// `microsim-cli replay FILE [--json]` and `replay --db PATH --attempt ID [--json]`:
+// re-runs a recording's consumed samples
 // through the simulation and prints the same document as the recorded run.
 #include "cli_command.h"
+#include "attempt_store.h"
 #include "run_session.h"
 
+#include <db/database.h>
+#include <db/errors.h>
 #include <simcore/definition_error.h>
 #include <simcore/runtime/sample_feed.h>
 
@@ -15,13 +19,24 @@ int replay(const CliContext& ctx)
 {
     QStringList args = ctx.args;
     const bool json = takeFlag(args, QStringLiteral("--json"));
-    if (args.size() != 1 || args.first().startsWith(QLatin1String("--")))
-        return usageError(QStringLiteral("usage: microsim-cli replay FILE [--json]"));
-    const QString file = args.first();
+    bool missing = false;
+    std::optional<QString> dbPath = takeOption(args, QStringLiteral("--db"), &missing);
+    if (!dbPath) dbPath = ctx.dbPath;
+    const std::optional<QString> attempt = takeOption(args, QStringLiteral("--attempt"), &missing);
+    const bool fromFile = !attempt;
+    if (missing || (fromFile && (args.size() != 1 || args.first().startsWith(QLatin1String("--")))) || (!fromFile && !args.isEmpty()))
+        return usageError(QStringLiteral("usage: microsim-cli replay FILE [--json]\n       microsim-cli replay --db PATH --attempt ID [--json]"));
+    bool idOk = true;
+    const qint64 attemptId = attempt ? attempt->toLongLong(&idOk) : 0;
+    if (!idOk || (attempt && attemptId <= 0)) return usageError(QStringLiteral("replay: --attempt must be a positive attempt id"));
+    const QString file = fromFile ? args.first() : QStringLiteral("%1#attempt-%2").arg(dbPath.value_or(db::Database::defaultPath())).arg(attemptId);
     try {
         simcore::Recording rec;
         try {
-            rec = simcore::readRecordingFile(file.toStdString());
+            rec = fromFile ? simcore::readRecordingFile(file.toStdString())
+                           : loadStoredRecording(dbPath.value_or(db::Database::defaultPath()), attemptId);
+        } catch (const db::DbError& e) {
+            return usageError(QStringLiteral("replay: %1").arg(e.message()));
         } catch (const std::exception& e) {
             return usageError(QStringLiteral("replay: %1: %2").arg(file, QString::fromUtf8(e.what())));
         }

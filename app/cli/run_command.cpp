@@ -3,9 +3,13 @@
 //                   [--seconds S] [--realtime] [--threads N] [--record FILE] [--dump-state FILE] [--json]`
 // Runs a scene headless and prints the run's JSON document (README, "run").
 #include "cli_command.h"
+#include "attempt_store.h"
 #include "run_session.h"
 
+#include <curriculum/autopilot_loader.h>
 #include <curriculum/script_loader.h>
+#include <db/database.h>
+#include <db/errors.h>
 #include <simcore/definition_error.h>
 #include <simcore/runtime/sample_feed.h>
 #include <simcore/tracker/igtl_source.h>
@@ -22,10 +26,11 @@ namespace {
 constexpr const char* kUsage =
     "usage: microsim-cli run (--scene NAME|FILE | --lesson ID)\n"
     "         [--autopilot NAME | --script FILE | --igtl HOST:PORT [--igtl-map DEVICE=left|right]...]\n"
-    "         [--seconds S] [--realtime] [--threads N] [--record FILE] [--dump-state FILE] [--json]";
+    "         [--seconds S] [--realtime] [--threads N] [--record FILE] [--dump-state FILE] [--json]\n"
+    "         [--db PATH] [--user NAME]";
 
 struct RunArgs {
-    std::optional<QString> scene, lesson, autopilot, script, igtl, record, dumpState;
+    std::optional<QString> scene, lesson, autopilot, script, igtl, record, dumpState, db, user;
     QStringList igtlMaps;
     double seconds = 0.0;
     bool realtime = false, json = false;
@@ -33,7 +38,7 @@ struct RunArgs {
 };
 
 // Returns an error message, empty when the arguments are usable.
-QString parse(QStringList args, RunArgs& r)
+QString parse(QStringList args, RunArgs& r, const std::optional<QString>& globalDb)
 {
     bool missing = false;
     auto opt = [&](const char* name) {
@@ -47,6 +52,9 @@ QString parse(QStringList args, RunArgs& r)
     r.igtl = opt("--igtl");
     r.record = opt("--record");
     r.dumpState = opt("--dump-state");
+    r.db = opt("--db");
+    if (!r.db) r.db = globalDb;
+    r.user = opt("--user");
     const auto seconds = opt("--seconds");
     const auto threads = opt("--threads");
     for (;;) {
@@ -98,7 +106,7 @@ std::unique_ptr<simcore::TrackerSource> makeIgtl(const RunArgs& r, QString* erro
 int run(const CliContext& ctx)
 {
     RunArgs r;
-    if (const QString err = parse(ctx.args, r); !err.isEmpty()) return usageError(QStringLiteral("run: %1\n%2").arg(err, QLatin1String(kUsage)));
+    if (const QString err = parse(ctx.args, r, ctx.dbPath); !err.isEmpty()) return usageError(QStringLiteral("run: %1\n%2").arg(err, QLatin1String(kUsage)));
     try {
         const RunTarget target = loadRunTarget(r.scene, r.lesson);
         std::vector<std::unique_ptr<simcore::TrackerSource>> sources;
@@ -109,12 +117,17 @@ int run(const CliContext& ctx)
             auto s = makeIgtl(r, &err);
             if (!s) return usageError(QStringLiteral("run: %1").arg(err));
             sources.push_back(std::move(s));
-        } else if (r.autopilot) {
-            return usageError(QStringLiteral("run: no autopilot named '%1' (built-in autopilots: none yet)").arg(*r.autopilot));
+        }
+        curriculum::LoadedAutopilot pilot;
+        std::unique_ptr<simcore::AutopilotFeed> pilotFeed;
+        if (r.autopilot) {
+            pilot = curriculum::loadAutopilot(*r.autopilot);
+            pilotFeed = std::make_unique<simcore::AutopilotFeed>(*pilot.pilot);
         }
         std::vector<simcore::TrackerSource*> raw;
         for (auto& s : sources) raw.push_back(s.get());
-        simcore::SourceFeed feed(raw);
+        simcore::SourceFeed sourceFeed(raw);
+        simcore::SampleFeed& feed = pilotFeed ? static_cast<simcore::SampleFeed&>(*pilotFeed) : sourceFeed;
 
         simcore::SimulationOptions options;
         options.loop.realtime = r.realtime || bool(r.igtl);
@@ -122,16 +135,38 @@ int run(const CliContext& ctx)
         options.mode = r.threads > 1 ? simcore::StageMode::Threaded : simcore::StageMode::Lockstep;
 
         std::unique_ptr<simcore::FileSink> sink;
-        std::unique_ptr<simcore::RecordingWriter> writer;
         if (r.record) {
             try {
                 sink = std::make_unique<simcore::FileSink>(r.record->toStdString());
             } catch (const std::exception& e) {
                 return usageError(QStringLiteral("run: --record %1: %2").arg(*r.record, QString::fromUtf8(e.what())));
             }
-            writer = std::make_unique<simcore::RecordingWriter>(*sink, recordingHeader(target, options.loop.dt_s, unsigned(r.threads)));
         }
-        const RunOutcome out = runSimulation(target, options, feed, writer.get());
+        // Only --user records an attempt: a run without it touches no database.
+        std::unique_ptr<AttemptStore> attempt;
+        if (r.user) {
+            const QString path = r.db ? *r.db : db::Database::defaultPath();
+            try {
+                attempt = std::make_unique<AttemptStore>(path, *r.user, target);
+            } catch (const db::DbError& e) {
+                return usageError(QStringLiteral("run: %1").arg(e.message()));
+            } catch (const std::runtime_error& e) {
+                return usageError(QStringLiteral("run: %1").arg(QString::fromUtf8(e.what())));
+            }
+        }
+        TeeSink tee(sink.get(), attempt ? &attempt->chunks() : nullptr);
+        std::unique_ptr<simcore::RecordingWriter> writer;
+        if (sink || attempt)
+            writer = std::make_unique<simcore::RecordingWriter>(tee, recordingHeader(target, options.loop.dt_s, unsigned(r.threads)));
+        RunOutcome out = runSimulation(target, options, feed, writer.get(),
+                                             attempt ? attempt->eventSink() : simcore::Simulation::EventSink{},
+                                             [&](simcore::Simulation& sim) {
+                                                 if (pilotFeed) pilotFeed->attach(sim);
+                                             });
+        if (attempt) {
+            attempt->finish(out);
+            out.report.insert(QStringLiteral("attempt_id"), attempt->attemptId());
+        }
         if (r.dumpState) {
             QString err;
             if (!writeJsonFile(*r.dumpState, out.state, &err)) {
@@ -152,6 +187,9 @@ int run(const CliContext& ctx)
         return 0;
     } catch (const curriculum::LoadError& e) {
         return usageError(QStringLiteral("run: %1").arg(e.message()));
+    } catch (const db::DbError& e) {
+        printErr(QStringLiteral("run: %1").arg(e.message()));
+        return 1;
     } catch (const simcore::DefinitionError& e) {
         return usageError(QStringLiteral("run: %1").arg(QString::fromUtf8(e.what())));
     } catch (const std::exception& e) {

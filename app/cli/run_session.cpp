@@ -40,9 +40,12 @@ simcore::RecordingHeader recordingHeader(const RunTarget& target, double dt_s, u
 }
 
 RunOutcome runSimulation(const RunTarget& target, const simcore::SimulationOptions& options, simcore::SampleFeed& feed,
-                         simcore::RecordingWriter* recorder)
+                         simcore::RecordingWriter* recorder, const simcore::Simulation::EventSink& events,
+                         const std::function<void(simcore::Simulation&)>& beforeRun)
 {
     simcore::Simulation sim(target.scene.def, options, feed, recorder);
+    if (events) sim.setEventSink(events);
+    if (beforeRun) beforeRun(sim);
     RunOutcome out;
     out.stats = sim.run();
     out.report = curriculum::runReport(sim, out.stats);
@@ -55,6 +58,8 @@ RunOutcome runSimulation(const RunTarget& target, const simcore::SimulationOptio
                                                                 {"content_hash", QString::fromLatin1(target.lesson->contentHash)}});
     out.state = curriculum::stateDump(sim, out.stats);
     out.stateHash = sim.stateHash();
+    for (const simcore::MetricValue& m : sim.metrics())
+        out.metricUnits.insert(QString::fromStdString(m.name), QString::fromStdString(m.unit));
     return out;
 }
 

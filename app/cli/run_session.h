@@ -6,8 +6,10 @@
 #include <simcore/runtime/recording.h>
 #include <simcore/runtime/simulation.h>
 
+#include <QHash>
 #include <QJsonObject>
 
+#include <functional>
 #include <optional>
 
 namespace microsim::cli {
@@ -27,12 +29,14 @@ struct RunOutcome {
     QJsonObject state;
     std::string stateHash;
     simcore::LoopStats stats;
+    QHash<QString, QString> metricUnits;  // metric name -> unit
 };
 
 // Builds the simulation and runs it to the end. Throws simcore::DefinitionError
 // for a scene simcore refuses.
 RunOutcome runSimulation(const RunTarget& target, const simcore::SimulationOptions& options, simcore::SampleFeed& feed,
-                         simcore::RecordingWriter* recorder);
+                         simcore::RecordingWriter* recorder, const simcore::Simulation::EventSink& events = {},
+                         const std::function<void(simcore::Simulation&)>& beforeRun = {});
 
 // Writes a JSON document to a file; false with *error set when it cannot.
 bool writeJsonFile(const QString& path, const QJsonObject& doc, QString* error);

@@ -15,6 +15,9 @@ private slots:
     void scriptedRunPrintsTheDocument();
     void threadedRunAndReplayAreIdentical();
     void dumpStateHoldsEveryObject();
+    void everyShippedSceneRuns();
+    void autopilotRunGraspsTheVessel();
+    void runRecordsAnAttemptOnlyWithUser();
     void badArgumentsAreRefused();
     void badSceneFileIsNamed();
 };
@@ -31,11 +34,10 @@ QJsonObject parse(const CliResult& r)
     return d.object();
 }
 
-QStringList scriptedRun(const QStringList& extra = {})
+QStringList scriptedRun(const QStringList& extra = {}, const QString& seconds = QStringLiteral("4"))
 {
     return QStringList{QStringLiteral("run"), QStringLiteral("--scene"), QStringLiteral("vessel-handling"),
-                       QStringLiteral("--script"), kScript, QStringLiteral("--seconds"), QStringLiteral("4"),
-                       QStringLiteral("--json")}
+                       QStringLiteral("--script"), kScript, QStringLiteral("--seconds"), seconds, QStringLiteral("--json")}
            + extra;
 }
 
@@ -102,6 +104,91 @@ void TstCliRun::dumpStateHoldsEveryObject()
     // The clamped first ring stays at the scene's origin plane x = -6 mm.
     QCOMPARE(nodes.first().toArray().size(), 3);
     QCOMPARE(nodes.first().toArray().at(0).toDouble(), -6.0);
+}
+
+void TstCliRun::runRecordsAnAttemptOnlyWithUser()
+{
+    QTemporaryDir dir;
+    const QString db = dir.filePath(QStringLiteral("microsim.sqlite"));
+    // Without --user nothing is recorded, not even a database file is made.
+    const CliResult plain = runCli(scriptedRun({QStringLiteral("--db"), db}, QStringLiteral("0.1")));
+    QCOMPARE(plain.exitCode, 0);
+    QVERIFY(!QFile::exists(db));
+
+    QCOMPARE(runCli({"--db", db, "user", "add", "admin", "--role", "admin", "--password-stdin"}, "correct horse battery\n").exitCode, 0);
+    QCOMPARE(runCli({"--db", db, "user", "add", "alice", "--role", "trainee", "--cohort", "c1", "--password-stdin"},
+                    "alice's long password\n").exitCode, 0);
+    const CliResult unknown = runCli(scriptedRun({QStringLiteral("--db"), db, QStringLiteral("--user"), QStringLiteral("bob")}));
+    QCOMPARE(unknown.exitCode, 2);
+    QVERIFY2(QString::fromUtf8(unknown.err).contains(QLatin1String("bob")), unknown.err.constData());
+
+    const CliResult run = runCli(scriptedRun({QStringLiteral("--db"), db, QStringLiteral("--user"), QStringLiteral("alice")}));
+    QCOMPARE(run.exitCode, 0);
+    QJsonObject report = parse(run);
+    const qint64 id = report.value("attempt_id").toInteger();
+    QVERIFY(id > 0);
+    const QJsonArray list = QJsonDocument::fromJson(runCli({"--db", db, "attempts", "list", "--json"}).out).array();
+    QCOMPARE(list.size(), 1);
+    const QJsonObject a = list.first().toObject();
+    QCOMPARE(a.value("id").toInteger(), id);
+    QCOMPARE(a.value("user").toString(), QStringLiteral("alice"));
+    QCOMPARE(a.value("scene").toString(), QStringLiteral("vessel-handling"));
+    QCOMPARE(a.value("state").toString(), QStringLiteral("completed"));
+    QCOMPARE(a.value("valid").toBool(), true);
+    QCOMPARE(a.value("events").toInt(), report.value("events").toArray().size());
+
+    // The stored recording replays to the same document.
+    const CliResult replay = runCli({"replay", "--db", db, "--attempt", QString::number(id), "--json"});
+    QCOMPARE(replay.exitCode, 0);
+    report.remove(QStringLiteral("attempt_id"));
+    QCOMPARE(parse(replay), report);
+}
+
+void TstCliRun::everyShippedSceneRuns()
+{
+    const QJsonObject list = parse(runCli({QStringLiteral("scene"), QStringLiteral("list"), QStringLiteral("--json")}));
+    const QJsonArray scenes = list.value("scenes").toArray();
+    QVERIFY(scenes.contains(QStringLiteral("end-to-end-1mm")) && scenes.contains(QStringLiteral("end-to-end-3mm")));
+    for (const QJsonValue& v : scenes) {
+        const CliResult r = runCli({QStringLiteral("run"), QStringLiteral("--scene"), v.toString(), QStringLiteral("--seconds"),
+                                    QStringLiteral("0.02"), QStringLiteral("--json")});
+        QVERIFY2(r.exitCode == 0, qPrintable(v.toString() + ": " + r.err));
+        const QJsonObject o = parse(r);
+        QCOMPARE(o.value("steps").toInt(), 20);
+        const QJsonArray stages = o.value("stages").toArray();
+        QVERIFY2(stages.contains(QStringLiteral("tissue")), qPrintable(v.toString()));
+        if (v.toString().startsWith(QLatin1String("end-to-end")))
+            QCOMPARE(stages, (QJsonArray{QStringLiteral("tissue"), QStringLiteral("suture"), QStringLiteral("collision")}));
+        // Nothing touched the scene: it starts settled, nothing tears, nothing is invalid.
+        QCOMPARE(o.value("valid").toBool(), true);
+        QCOMPARE(o.value("metrics").toObject().value("tissue_tears").toInt(), 0);
+        QVERIFY(o.value("metrics").toObject().value("max_tissue_strain").toDouble() < 0.01);
+    }
+}
+
+void TstCliRun::autopilotRunGraspsTheVessel()
+{
+    QTemporaryDir dir;
+    const QString rec = dir.filePath(QStringLiteral("pilot.msimrec"));
+    const CliResult r = runCli({QStringLiteral("run"), QStringLiteral("--scene"), QStringLiteral("vessel-handling"), QStringLiteral("--autopilot"),
+                                QStringLiteral("grasp-lift"), QStringLiteral("--record"), rec, QStringLiteral("--json")});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonObject o = parse(r);
+    QCOMPARE(o.value("steps").toInt(), 6800);  // the autopilot's motion: 1.5 + 1 + 0.4 + 1 + 1 + 0.4 + 1.5 s
+    QCOMPARE(o.value("valid").toBool(), true);
+    QStringList types;
+    for (const QJsonValue& v : o.value("events").toArray()) types << v.toObject().value("type").toString();
+    QCOMPARE(types.count(QStringLiteral("grasp")), 1);
+    QCOMPARE(types.count(QStringLiteral("release")), 1);
+    QCOMPARE(types.count(QStringLiteral("tissue_tear")), 0);
+    // The recording holds the autopilot's samples: the replay needs no autopilot.
+    const CliResult replay = runCli({QStringLiteral("replay"), rec, QStringLiteral("--json")});
+    QCOMPARE(replay.exitCode, 0);
+    QCOMPARE(parse(replay), o);
+    const CliResult unknown = runCli({QStringLiteral("run"), QStringLiteral("--scene"), QStringLiteral("vessel-handling"),
+                                      QStringLiteral("--autopilot"), QStringLiteral("no-such-pilot")});
+    QCOMPARE(unknown.exitCode, 2);
+    QVERIFY(QString::fromUtf8(unknown.err).contains(QLatin1String("no-such-pilot")));
 }
 
 void TstCliRun::badArgumentsAreRefused()

@@ -3,3 +3,4 @@ microsim_add_test(tst_stage_runner SOURCES tst_stage_runner.cpp LIBS simcore LAB
 microsim_add_test(tst_simulation_loop SOURCES tst_simulation_loop.cpp LIBS simcore LABEL simcore)
 microsim_add_test(tst_recording SOURCES tst_recording.cpp LIBS simcore LABEL simcore)
 microsim_add_test(tst_simulation SOURCES tst_simulation.cpp LIBS simcore LABEL simcore)
+microsim_add_test(tst_autopilot SOURCES tst_autopilot.cpp LIBS simcore LABEL simcore)

@@ -40,7 +40,8 @@ void TstMainWindow::listsLessonsAndDrawsTheFirst()
     QCOMPARE(w.findChild<QLabel*>(QStringLiteral("lessonTitle"))->text(),
              curriculum::loadLesson(curriculum::builtInLessonIds().first()).title);
 
-    // The centre of the image shows tissue, not the background mat.
+    // The middle of the image shows tissue, not the background mat (an
+    // end-to-end scene has its narrow gap at the very centre: look along the row).
     QImage img;
     for (int i = 0; i < 5; ++i) {
         QSignalSpy spy(w.viewport(), &ui::ViewportWidget::captured);
@@ -48,9 +49,12 @@ void TstMainWindow::listsLessonsAndDrawsTheFirst()
         QVERIFY(spy.wait(10000));
         img = spy.takeFirst().at(0).value<QImage>();
     }
-    const QColor centre = img.pixelColor(img.width() / 2, img.height() / 2);
-    QVERIFY2(centre.rgb() != ui::ViewportWidget::backgroundColour().rgb(), qPrintable(centre.name()));
-    QVERIFY2(centre.red() > centre.blue() + 40, qPrintable(centre.name()));
+    int tissue = 0, looked = 0;
+    for (int x = img.width() * 3 / 10; x < img.width() * 7 / 10; ++x, ++looked) {
+        const QColor c = img.pixelColor(x, img.height() / 2);
+        if (c.rgb() != ui::ViewportWidget::backgroundColour().rgb() && c.red() > c.blue() + 40) ++tissue;
+    }
+    QVERIFY2(tissue > looked / 2, qPrintable(QString("%1 of %2 pixels show tissue").arg(tissue).arg(looked)));
 }
 
 void TstMainWindow::badLessonIsReportedNotFatal()

@@ -151,13 +151,15 @@ void SutureStage::updateHands(const StepContext& ctx, SutureOutput& out)
             if (needle && holds_[1 - h].kind != 1 && prev.activePierces == 0)
                 out.events.push_back(SimEvent{ctx.time_s, "needle_drop", {}}.with("instrument", hand.def->name));
         }
+        // A hand whose tracker never reported holds at the instrument's rest pose.
+        const Pose pose = st.present ? st.pose : hand.def->restPose;
         if (hold.kind == 1) {
             NeedlePose np;
-            np.position = st.pose.position_mm + st.pose.orientation * hold.needleInTool.position_mm;
-            np.orientation = (st.pose.orientation * hold.needleInTool.orientation).normalized();
+            np.position = pose.position_mm + pose.orientation * hold.needleInTool.position_mm;
+            np.orientation = (pose.orientation * hold.needleInTool.orientation).normalized();
             suture_.moveNeedle(hold.constraint, np);
         } else if (hold.kind == 2) {
-            suture_.moveHard(hold.constraint, toSceneFrame(st.pose, hold.contact_tool));
+            suture_.moveHard(hold.constraint, toSceneFrame(pose, hold.contact_tool));
         }
     }
 }
