@@ -3,7 +3,7 @@
 #include "json_reader.h"
 #include "shipped_data.h"
 
-#include <simcore/autopilot/grasp_lift.h>
+#include <simcore/runtime/grasp_lift_autopilot.h>
 #include <simcore/definition_error.h>
 
 #include <QCryptographicHash>

@@ -3,7 +3,7 @@
 // simcore autopilots.
 #include "load_error.h"
 
-#include <simcore/autopilot/autopilot.h>
+#include <simcore/runtime/autopilot.h>
 
 #include <QByteArray>
 #include <QString>

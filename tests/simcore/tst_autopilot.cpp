@@ -1,7 +1,7 @@
 // Autopilots drive instruments from what they see, through the same samples a
 // tracker would give: the grasp-lift autopilot finds a vessel wherever it lies,
 // takes a bite and lifts it; its run records and replays exactly.
-#include <simcore/autopilot/grasp_lift.h>
+#include <simcore/runtime/grasp_lift_autopilot.h>
 #include <simcore/runtime/sample_feed.h>
 
 #include <QtTest>

@@ -1,4 +1,4 @@
-#include <simcore/autopilot/grasp_lift.h>
+#include <simcore/runtime/grasp_lift_autopilot.h>
 
 #include <simcore/definition_error.h>
 

@@ -4,7 +4,7 @@
 // is (the highest node at the chosen distance from the cut, read from the state
 // when the approach starts and again before the descent), so it still succeeds
 // when the vessel lies elsewhere than the scene file says.
-#include <simcore/autopilot/autopilot.h>
+#include <simcore/runtime/autopilot.h>
 #include <simcore/tracker/script_def.h>
 
 #include <string>

@@ -1,4 +1,4 @@
-#include <simcore/autopilot/autopilot.h>
+#include <simcore/runtime/autopilot.h>
 
 #include <stdexcept>
 
