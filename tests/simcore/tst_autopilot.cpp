@@ -44,7 +44,8 @@ struct Run {
 double topZ(const Simulation& sim)
 {
     double z = -1e9;
-    for (const Vec3& p : sim.objectNodes()[0].positions) z = std::max(z, p.z());
+    const std::vector<ObjectNodes> nodes = sim.objectNodes();  // a copy: the loop must not outlive it
+    for (const Vec3& p : nodes[0].positions) z = std::max(z, p.z());
     return z;
 }
 
