@@ -1,7 +1,10 @@
 #pragma once
 // Runs a built MicroSim executable and captures its output, for tests that use
 // the programs exactly as scripts do.
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
+#include <QtDebug>
 #include <QString>
 #include <QStringList>
 
@@ -35,4 +38,14 @@ inline CliResult runProgram(const QString& program, const QStringList& args, con
 inline CliResult runCli(const QStringList& args, const QByteArray& input = {})
 {
     return runProgram(QStringLiteral("microsim-cli"), args, input);
+}
+
+// The JSON object a command printed on stdout (empty, with a warning naming what
+// came instead, when it printed none).
+inline QJsonObject parseJson(const CliResult& r)
+{
+    QJsonParseError e{};
+    const QJsonDocument d = QJsonDocument::fromJson(r.out, &e);
+    if (e.error != QJsonParseError::NoError) qWarning() << "not JSON:" << r.out.left(400) << r.err;
+    return d.object();
 }

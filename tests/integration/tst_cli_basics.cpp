@@ -18,16 +18,6 @@ private slots:
     void unknownCommandIsUsageError();
 };
 
-namespace {
-QJsonObject parseJson(const CliResult& r)
-{
-    QJsonParseError e{};
-    const QJsonDocument d = QJsonDocument::fromJson(r.out, &e);
-    if (e.error != QJsonParseError::NoError) qWarning() << "not JSON:" << r.out << r.err;
-    return d.object();
-}
-}  // namespace
-
 void TstCliBasics::versionJson()
 {
     const auto r = runCli({QStringLiteral("--version"), QStringLiteral("--json")});

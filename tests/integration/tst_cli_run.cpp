@@ -26,14 +26,6 @@ namespace {
 
 const QString kScript = QStringLiteral(MICROSIM_SOURCE_DIR "/tests/data/scripts/grab-lift-poke.json");
 
-QJsonObject parse(const CliResult& r)
-{
-    QJsonParseError e{};
-    const QJsonDocument d = QJsonDocument::fromJson(r.out, &e);
-    if (e.error != QJsonParseError::NoError) qWarning() << "not JSON:" << r.out.left(400) << r.err;
-    return d.object();
-}
-
 QStringList scriptedRun(const QStringList& extra = {}, const QString& seconds = QStringLiteral("4"))
 {
     return QStringList{QStringLiteral("run"), QStringLiteral("--scene"), QStringLiteral("vessel-handling"),
@@ -47,7 +39,7 @@ void TstCliRun::scriptedRunPrintsTheDocument()
 {
     const CliResult r = runCli(scriptedRun());
     QCOMPARE(r.exitCode, 0);
-    const QJsonObject o = parse(r);
+    const QJsonObject o = parseJson(r);
     for (const char* key : {"metrics", "events", "state_hash", "steps", "valid", "invalid_reasons"}) QVERIFY2(o.contains(key), key);
     QCOMPARE(o.value("steps").toInt(), 4000);
     QCOMPARE(o.value("valid").toBool(), true);
@@ -82,10 +74,10 @@ void TstCliRun::threadedRunAndReplayAreIdentical()
     const CliResult three = runCli(scriptedRun({QStringLiteral("--threads"), QStringLiteral("3")}));
     QCOMPARE(one.exitCode, 0);
     QCOMPARE(three.exitCode, 0);
-    QCOMPARE(parse(three), parse(one));
+    QCOMPARE(parseJson(three), parseJson(one));
     const CliResult replay = runCli({QStringLiteral("replay"), rec, QStringLiteral("--json")});
     QCOMPARE(replay.exitCode, 0);
-    QCOMPARE(parse(replay), parse(one));
+    QCOMPARE(parseJson(replay), parseJson(one));
     QVERIFY(replay.err.isEmpty());
 }
 
@@ -124,7 +116,7 @@ void TstCliRun::runRecordsAnAttemptOnlyWithUser()
 
     const CliResult run = runCli(scriptedRun({QStringLiteral("--db"), db, QStringLiteral("--user"), QStringLiteral("alice")}));
     QCOMPARE(run.exitCode, 0);
-    QJsonObject report = parse(run);
+    QJsonObject report = parseJson(run);
     const qint64 id = report.value("attempt_id").toInteger();
     QVERIFY(id > 0);
     const QJsonArray list = QJsonDocument::fromJson(runCli({"--db", db, "attempts", "list", "--json"}).out).array();
@@ -141,19 +133,19 @@ void TstCliRun::runRecordsAnAttemptOnlyWithUser()
     const CliResult replay = runCli({"replay", "--db", db, "--attempt", QString::number(id), "--json"});
     QCOMPARE(replay.exitCode, 0);
     report.remove(QStringLiteral("attempt_id"));
-    QCOMPARE(parse(replay), report);
+    QCOMPARE(parseJson(replay), report);
 }
 
 void TstCliRun::everyShippedSceneRuns()
 {
-    const QJsonObject list = parse(runCli({QStringLiteral("scene"), QStringLiteral("list"), QStringLiteral("--json")}));
+    const QJsonObject list = parseJson(runCli({QStringLiteral("scene"), QStringLiteral("list"), QStringLiteral("--json")}));
     const QJsonArray scenes = list.value("scenes").toArray();
     QVERIFY(scenes.contains(QStringLiteral("end-to-end-1mm")) && scenes.contains(QStringLiteral("end-to-end-3mm")));
     for (const QJsonValue& v : scenes) {
         const CliResult r = runCli({QStringLiteral("run"), QStringLiteral("--scene"), v.toString(), QStringLiteral("--seconds"),
                                     QStringLiteral("0.02"), QStringLiteral("--json")});
         QVERIFY2(r.exitCode == 0, qPrintable(v.toString() + ": " + r.err));
-        const QJsonObject o = parse(r);
+        const QJsonObject o = parseJson(r);
         QCOMPARE(o.value("steps").toInt(), 20);
         const QJsonArray stages = o.value("stages").toArray();
         QVERIFY2(stages.contains(QStringLiteral("tissue")), qPrintable(v.toString()));
@@ -173,7 +165,7 @@ void TstCliRun::autopilotRunGraspsTheVessel()
     const CliResult r = runCli({QStringLiteral("run"), QStringLiteral("--scene"), QStringLiteral("vessel-handling"), QStringLiteral("--autopilot"),
                                 QStringLiteral("grasp-lift"), QStringLiteral("--record"), rec, QStringLiteral("--json")});
     QVERIFY2(r.exitCode == 0, r.err.constData());
-    const QJsonObject o = parse(r);
+    const QJsonObject o = parseJson(r);
     QCOMPARE(o.value("steps").toInt(), 6800);  // the autopilot's motion: 1.5 + 1 + 0.4 + 1 + 1 + 0.4 + 1.5 s
     QCOMPARE(o.value("valid").toBool(), true);
     QStringList types;
@@ -184,7 +176,7 @@ void TstCliRun::autopilotRunGraspsTheVessel()
     // The recording holds the autopilot's samples: the replay needs no autopilot.
     const CliResult replay = runCli({QStringLiteral("replay"), rec, QStringLiteral("--json")});
     QCOMPARE(replay.exitCode, 0);
-    QCOMPARE(parse(replay), o);
+    QCOMPARE(parseJson(replay), o);
     const CliResult unknown = runCli({QStringLiteral("run"), QStringLiteral("--scene"), QStringLiteral("vessel-handling"),
                                       QStringLiteral("--autopilot"), QStringLiteral("no-such-pilot")});
     QCOMPARE(unknown.exitCode, 2);

@@ -3,6 +3,7 @@
 #include "suture_stage.h"
 #include "tissue_stage.h"
 
+#include <simcore/math/closest_points.h>
 #include <simcore/runtime/stage_runner.h>
 #include <simcore/tools/tool_geometry.h>
 
@@ -12,19 +13,6 @@
 namespace simcore {
 
 namespace {
-
-Vec3 barycentricOf(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
-{
-    const Vec3 v0 = b - a, v1 = c - a, v2 = p - a;
-    const double d00 = v0.dot(v0), d01 = v0.dot(v1), d11 = v1.dot(v1), d20 = v2.dot(v0), d21 = v2.dot(v1);
-    const double den = d00 * d11 - d01 * d01;
-    if (!(std::abs(den) > 0)) return Vec3(1.0 / 3, 1.0 / 3, 1.0 / 3);
-    const double v = (d11 * d20 - d01 * d21) / den, w = (d00 * d21 - d01 * d20) / den;
-    // Clamped into the triangle: the anchor must stay on the surface it pierced.
-    Vec3 bc(1.0 - v - w, v, w);
-    bc = bc.cwiseMax(0.0);
-    return bc / bc.sum();
-}
 
 // The surface's normal at a point of a face, interpolated from the nodes' area-
 // weighted normals, as the smooth wall the mesh approximates would have it.
@@ -178,8 +166,9 @@ void CollisionStage::step(const StepContext& ctx)
             const double before = normal.dot(prevTip_ - x[tri[0]]), after = normal.dot(needleTip_[0] - x[tri[0]]);
             if (!((before > 0.0 && after <= 0.0) || (before < 0.0 && after >= 0.0))) continue;
             const Vec3 p = prevTip_ + (before / (before - after)) * (needleTip_[0] - prevTip_);
-            const Vec3 bc = barycentricOf(p, x[tri[0]], x[tri[1]], x[tri[2]]);
-            if ((bc[0] * x[tri[0]] + bc[1] * x[tri[1]] + bc[2] * x[tri[2]] - p).norm() > 1e-9 * (1.0 + p.norm())) continue;
+            const PointTriangleResult onFace = closestPointTriangle(p, x[tri[0]], x[tri[1]], x[tri[2]]);
+            if (onFace.distance > 1e-9 * (1.0 + p.norm())) continue;
+            const Vec3& bc = onFace.barycentric;
             bool duplicate = false;  // a tip through an edge touches both faces
             for (const NeedleCrossing& o : out.crossings) duplicate = duplicate || (o.vessel == v && (o.point - p).norm() < 1e-9);
             if (duplicate) continue;

@@ -57,6 +57,7 @@ void TissueStage::reset()
         v.state.externalForces.assign(v.state.positions.size(), Vec3::Zero());
         v.lastForces = v.state.externalForces;
         v.awake = false;
+        v.strain = maxStrain(v);
         init.positions.push_back(v.state.positions);
         init.held.push_back(v.state.held);
         init.awake.push_back(0);
@@ -187,7 +188,8 @@ void TissueStage::step(const StepContext& ctx)
         Vessel& ves = vessels_[v];
         if (applyForces(v)) touched[v] = 1;
         if (touched[v] || ves.awake) {
-            const std::vector<Vec3> before = ves.state.positions;
+            std::vector<Vec3>& before = before_;
+            before = ves.state.positions;
             ves.solver->step(ves.state, solverDef_.iterationsPerStep);
             if (!finite(ves.state.positions)) {
                 // Never hand a non-finite shape on: keep the last good one and say so;
@@ -214,7 +216,9 @@ void TissueStage::step(const StepContext& ctx)
             out.awake[v] = 1;
         }
         for (std::int32_t n : poked[v]) ves.state.held[n] = 0;
-        out.maxStrain = std::max(out.maxStrain, maxStrain(ves));
+        // A sleeping vessel's shape, and so its strain, is the one last computed.
+        if (out.awake[v]) ves.strain = maxStrain(ves);
+        out.maxStrain = std::max(out.maxStrain, ves.strain);
         out.positions[v] = ves.state.positions;
         out.held[v] = ves.state.held;
     }

@@ -43,6 +43,7 @@ private:
         std::unique_ptr<QuasiStaticSolver> solver;
         std::vector<Vec3> lastForces;  // external forces of the last solve, uN
         bool awake = false;            // the last solve still moved nodes
+        double strain = 0.0;           // largest link strain of the current shape
     };
     struct Grip {
         GraspLatch latch;
@@ -59,6 +60,7 @@ private:
     Vec3 gravity_;
     std::vector<Vessel> vessels_;
     std::array<Grip, kInstrumentCount> grips_;
+    std::vector<Vec3> before_;  // scratch: a vessel's positions before its solve
     DoubleBuffered<TissueOutput> out_;
 };
 
