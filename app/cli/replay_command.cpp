@@ -44,6 +44,7 @@ int replay(const CliContext& ctx)
         std::optional<QString> lesson;
         if (!h.lessonId.empty()) lesson = QString::fromStdString(h.lessonId);
         RunTarget target = loadRunTarget(QString::fromStdString(h.sceneName), std::nullopt);
+        if (h.jittered) applyJitter(target, h.jitterSeed);
         if (lesson) {
             const RunTarget withLesson = loadRunTarget(std::nullopt, lesson);
             if (withLesson.lesson->contentHash.toStdString() != h.lessonContentHash)

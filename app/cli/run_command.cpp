@@ -1,6 +1,7 @@
 // `microsim-cli run (--scene NAME|FILE | --lesson ID)
 //                   [--autopilot NAME | --script FILE | --igtl HOST:PORT [--igtl-map DEVICE=left|right]...]
-//                   [--seconds S] [--realtime] [--threads N] [--record FILE] [--dump-state FILE] [--json]`
+//                   [--seconds S] [--realtime] [--threads N] [--record FILE] [--dump-state FILE] [--json]
+//                   [--jitter SEED] [--db PATH] [--user NAME]`
 // Runs a scene headless and prints the run's JSON document (README, "run").
 #include "cli_command.h"
 #include "attempt_store.h"
@@ -27,7 +28,7 @@ constexpr const char* kUsage =
     "usage: microsim-cli run (--scene NAME|FILE | --lesson ID)\n"
     "         [--autopilot NAME | --script FILE | --igtl HOST:PORT [--igtl-map DEVICE=left|right]...]\n"
     "         [--seconds S] [--realtime] [--threads N] [--record FILE] [--dump-state FILE] [--json]\n"
-    "         [--db PATH] [--user NAME]";
+    "         [--jitter SEED] [--db PATH] [--user NAME]";
 
 struct RunArgs {
     std::optional<QString> scene, lesson, autopilot, script, igtl, record, dumpState, db, user;
@@ -35,6 +36,7 @@ struct RunArgs {
     double seconds = 0.0;
     bool realtime = false, json = false;
     int threads = 1;
+    std::optional<std::uint64_t> jitter;
 };
 
 // Returns an error message, empty when the arguments are usable.
@@ -57,6 +59,7 @@ QString parse(QStringList args, RunArgs& r, const std::optional<QString>& global
     r.user = opt("--user");
     const auto seconds = opt("--seconds");
     const auto threads = opt("--threads");
+    const auto jitter = opt("--jitter");
     for (;;) {
         const auto m = opt("--igtl-map");
         if (!m) break;
@@ -79,6 +82,12 @@ QString parse(QStringList args, RunArgs& r, const std::optional<QString>& global
         bool ok = false;
         r.threads = threads->toInt(&ok);
         if (!ok || r.threads < 1 || r.threads > 64) return QStringLiteral("--threads must be an integer from 1 to 64");
+    }
+    if (jitter) {
+        bool ok = false;
+        const qulonglong seed = jitter->toULongLong(&ok);
+        if (!ok) return QStringLiteral("--jitter must be a non-negative integer seed, got '%1'").arg(*jitter);
+        r.jitter = seed;
     }
     if (r.igtl && !(r.seconds > 0)) return QStringLiteral("an OpenIGTLink run needs --seconds (it has no end of its own)");
     if (!r.autopilot && !r.script && !r.igtl && !(r.seconds > 0))
@@ -108,7 +117,8 @@ int run(const CliContext& ctx)
     RunArgs r;
     if (const QString err = parse(ctx.args, r, ctx.dbPath); !err.isEmpty()) return usageError(QStringLiteral("run: %1\n%2").arg(err, QLatin1String(kUsage)));
     try {
-        const RunTarget target = loadRunTarget(r.scene, r.lesson);
+        RunTarget target = loadRunTarget(r.scene, r.lesson);
+        if (r.jitter) applyJitter(target, *r.jitter);
         std::vector<std::unique_ptr<simcore::TrackerSource>> sources;
         if (r.script) {
             sources.push_back(std::make_unique<simcore::ScriptedSource>(curriculum::loadScript(*r.script).def));

@@ -4,6 +4,7 @@
 #include <simcore/version.h>
 
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QSaveFile>
 
@@ -21,6 +22,12 @@ RunTarget loadRunTarget(const std::optional<QString>& scene, const std::optional
     return t;
 }
 
+void applyJitter(RunTarget& target, std::uint64_t seed)
+{
+    target.jitterSeed = seed;
+    target.jitter = simcore::jitterScene(target.scene.def, seed);
+}
+
 simcore::RecordingHeader recordingHeader(const RunTarget& target, double dt_s, unsigned threads)
 {
     simcore::RecordingHeader h;
@@ -34,6 +41,8 @@ simcore::RecordingHeader recordingHeader(const RunTarget& target, double dt_s, u
         h.lessonVersion = std::to_string(target.lesson->version);
         h.lessonContentHash = target.lesson->contentHash.toStdString();
     }
+    h.jittered = target.jitterSeed.has_value();
+    h.jitterSeed = target.jitterSeed.value_or(0);
     h.dt_s = dt_s;
     h.threads = threads;
     return h;
@@ -56,6 +65,15 @@ RunOutcome runSimulation(const RunTarget& target, const simcore::SimulationOptio
         out.report.insert(QStringLiteral("lesson"), QJsonObject{{"id", target.lesson->id},
                                                                 {"version", target.lesson->version},
                                                                 {"content_hash", QString::fromLatin1(target.lesson->contentHash)}});
+    if (target.jitterSeed) {
+        QJsonArray vessels;
+        for (const simcore::VesselJitter& j : target.jitter)
+            vessels.append(QJsonObject{{"object", QString::fromStdString(j.vessel)},
+                                       {"shift_mm", QJsonObject{{"x", j.shift_mm.x()}, {"y", j.shift_mm.y()}, {"z", j.shift_mm.z()}}},
+                                       {"turn_deg", j.turn_deg}});
+        // A string: a 64-bit seed does not survive a JSON number (a double).
+        out.report.insert(QStringLiteral("jitter"), QJsonObject{{"seed", QString::number(*target.jitterSeed)}, {"vessels", vessels}});
+    }
     out.state = curriculum::stateDump(sim, out.stats);
     out.stateHash = sim.stateHash();
     for (const simcore::MetricValue& m : sim.metrics())

@@ -5,6 +5,7 @@
 #include <curriculum/scene_loader.h>
 #include <simcore/runtime/recording.h>
 #include <simcore/runtime/simulation.h>
+#include <simcore/scene_jitter.h>
 
 #include <QHash>
 #include <QJsonObject>
@@ -17,10 +18,15 @@ namespace microsim::cli {
 struct RunTarget {
     curriculum::LoadedScene scene;
     std::optional<curriculum::Lesson> lesson;
+    std::optional<std::uint64_t> jitterSeed;    // --jitter: the vessels were moved off their placement
+    std::vector<simcore::VesselJitter> jitter;  // what the seed did, per vessel
 };
 
 // --scene NAME|FILE or --lesson ID. Throws curriculum::LoadError.
 RunTarget loadRunTarget(const std::optional<QString>& scene, const std::optional<QString>& lesson);
+
+// Moves the target's vessels by jitterScene(seed) and remembers it.
+void applyJitter(RunTarget& target, std::uint64_t seed);
 
 simcore::RecordingHeader recordingHeader(const RunTarget& target, double dt_s, unsigned threads);
 

@@ -9,6 +9,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <cmath>
+
 class TstCliRun : public QObject {
     Q_OBJECT
 private slots:
@@ -17,6 +19,7 @@ private slots:
     void dumpStateHoldsEveryObject();
     void everyShippedSceneRuns();
     void autopilotRunGraspsTheVessel();
+    void jitteredRunReplaysTheSamePlacement();
     void runRecordsAnAttemptOnlyWithUser();
     void badArgumentsAreRefused();
     void badSceneFileIsNamed();
@@ -183,6 +186,40 @@ void TstCliRun::autopilotRunGraspsTheVessel()
     QVERIFY(QString::fromUtf8(unknown.err).contains(QLatin1String("no-such-pilot")));
 }
 
+void TstCliRun::jitteredRunReplaysTheSamePlacement()
+{
+    QTemporaryDir dir;
+    const QString rec = dir.filePath(QStringLiteral("jitter.msimrec"));
+    const QStringList args{QStringLiteral("run"), QStringLiteral("--scene"), QStringLiteral("vessel-handling"), QStringLiteral("--autopilot"),
+                           QStringLiteral("grasp-lift"), QStringLiteral("--jitter"), QStringLiteral("7"), QStringLiteral("--json")};
+    const CliResult r = runCli(args + QStringList{QStringLiteral("--record"), rec});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonObject o = parseJson(r);
+    const QJsonObject jitter = o.value("jitter").toObject();
+    QCOMPARE(jitter.value("seed").toString(), QStringLiteral("7"));
+    const QJsonArray vessels = jitter.value("vessels").toArray();
+    QCOMPARE(vessels.size(), 1);
+    const QJsonObject shift = vessels[0].toObject().value("shift_mm").toObject();
+    const double moved = std::hypot(shift.value("x").toDouble(), shift.value("y").toDouble(), shift.value("z").toDouble());
+    QVERIFY(moved > 0.0 && moved <= 0.2);
+    QVERIFY(vessels[0].toObject().value("turn_deg").toDouble() <= 5.0);
+    // The autopilot looks at the moved vessel: it still grasps once and lets go.
+    QStringList types;
+    for (const QJsonValue& v : o.value("events").toArray()) types << v.toObject().value("type").toString();
+    QCOMPARE(types.count(QStringLiteral("grasp")), 1);
+    QCOMPARE(types.count(QStringLiteral("release")), 1);
+    QCOMPARE(o.value("valid").toBool(), true);
+    // Another seed is another placement, so another end state; the recording knows its seed.
+    const CliResult other = runCli({QStringLiteral("run"), QStringLiteral("--scene"), QStringLiteral("vessel-handling"), QStringLiteral("--script"),
+                                    kScript, QStringLiteral("--seconds"), QStringLiteral("0.05"), QStringLiteral("--jitter"),
+                                    QStringLiteral("8"), QStringLiteral("--json")});
+    QCOMPARE(other.exitCode, 0);
+    QVERIFY(parseJson(other).value("jitter").toObject().value("vessels").toArray()[0].toObject().value("shift_mm") != shift);
+    const CliResult replay = runCli({QStringLiteral("replay"), rec, QStringLiteral("--json")});
+    QVERIFY2(replay.exitCode == 0, replay.err.constData());
+    QCOMPARE(parseJson(replay), o);
+}
+
 void TstCliRun::badArgumentsAreRefused()
 {
     struct Case {
@@ -194,6 +231,7 @@ void TstCliRun::badArgumentsAreRefused()
         {{"run", "--scene", "vessel-handling"}, "needs --seconds"},
         {{"run", "--scene", "vessel-handling", "--seconds", "-2"}, "--seconds"},
         {{"run", "--scene", "vessel-handling", "--seconds", "1", "--threads", "0"}, "--threads"},
+        {{"run", "--scene", "vessel-handling", "--seconds", "1", "--jitter", "-3"}, "--jitter"},
         {{"run", "--scene", "vessel-handling", "--igtl", "localhost:18944"}, "needs --seconds"},
         {{"run", "--scene", "no-such-scene", "--seconds", "1"}, "no-such-scene"},
         {{"run", "--scene", "vessel-handling", "--script", "/nonexistent/s.json"}, "/nonexistent/s.json"},

@@ -116,24 +116,45 @@ void TstRecording::chunksConcatenateToTheSameBytes()
 void TstRecording::layoutIsAsDocumented()
 {
     RecordingHeader h;  // all strings empty
+    h.jittered = true;
+    h.jitterSeed = 0x0123456789abcdefull;
     MemorySink sink;
     RecordingWriter w(sink, h);
     const std::vector<TrackerSample> one = {sample(1)};
     w.writeStep(7, one);
     w.finish(9, "");
     const auto& d = sink.data;
-    // magic(8) version(4) 6 strings x u32 length(24) dt(8) threads(4) = 48
+    // magic(8) version(4) 6 strings x u32 length(24) dt(8) threads(4) jittered(1) seed(8) = 57
     // step: tag(1) step(8) count(4) sample(74) = 87; end: tag(1) steps(8) hash length(4) = 13
-    QCOMPARE(d.size(), std::size_t(48 + 87 + 13));
+    constexpr std::size_t H = 57;
+    QCOMPARE(d.size(), std::size_t(H + 87 + 13));
     QCOMPARE(std::memcmp(d.data(), "MSIMREC\0", 8), 0);
     std::uint32_t version;
     std::memcpy(&version, d.data() + 8, 4);
     QCOMPARE(version, kRecordingFormatVersion);
-    QCOMPARE(static_cast<char>(d[48]), 'S');
+    QCOMPARE(static_cast<int>(d[48]), 1);
+    std::uint64_t seed;
+    std::memcpy(&seed, d.data() + 49, 8);
+    QCOMPARE(seed, h.jitterSeed);
+    QCOMPARE(static_cast<char>(d[H]), 'S');
     std::uint64_t step;
-    std::memcpy(&step, d.data() + 49, 8);
+    std::memcpy(&step, d.data() + H + 1, 8);
     QCOMPARE(step, std::uint64_t(7));
-    QCOMPARE(static_cast<char>(d[48 + 87]), 'E');
+    QCOMPARE(static_cast<char>(d[H + 87]), 'E');
+    const Recording back = readRecording(d);
+    QVERIFY(back.header.jittered);
+    QCOMPARE(back.header.jitterSeed, h.jitterSeed);
+
+    // A format-1 file (no jitter fields) still reads, as not jittered.
+    std::vector<std::byte> v1(d.begin(), d.begin() + 48);
+    v1.insert(v1.end(), d.begin() + H, d.end());
+    const std::uint32_t one32 = 1;
+    std::memcpy(v1.data() + 8, &one32, 4);
+    const Recording old = readRecording(v1);
+    QVERIFY(!old.header.jittered);
+    QVERIFY(old.finished);
+    QCOMPARE(old.steps.size(), std::size_t(1));
+    QCOMPARE(old.steps[0].step, std::uint64_t(7));
 }
 
 void TstRecording::truncatedRecordingReadsUpToLastCompleteStep()

@@ -100,6 +100,8 @@ RecordingWriter::RecordingWriter(ChunkSink& sink, const RecordingHeader& h, std:
     putString(buf_, h.lessonContentHash);
     put<double>(buf_, h.dt_s);
     put<std::uint32_t>(buf_, h.threads);
+    put<std::uint8_t>(buf_, h.jittered ? 1 : 0);
+    put<std::uint64_t>(buf_, h.jitterSeed);
     flush();  // the identity is on disk before the first step
 }
 
@@ -179,6 +181,10 @@ Recording readRecording(std::span<const std::byte> bytes)
     h.lessonContentHash = r.getString();
     h.dt_s = r.get<double>();
     h.threads = r.get<std::uint32_t>();
+    if (version >= 2) {
+        h.jittered = r.get<std::uint8_t>() != 0;
+        h.jitterSeed = r.get<std::uint64_t>();
+    }
     if (!(h.dt_s > 0)) r.fail("dt_s must be positive");
     while (!r.atEnd()) {
         const std::size_t recordStart = r.pos();

@@ -6,6 +6,7 @@
 #include "tissue_stage.h"
 
 #include <simcore/definition_error.h>
+#include <simcore/metrics/stitch_log.h>
 #include <simcore/runtime/render_snapshot.h>
 
 #include <cmath>
@@ -61,6 +62,8 @@ struct Simulation::Impl {
     std::vector<SimEvent> events;
     std::size_t runtimeEventsSeen = 0;
     RunMetrics metrics;
+    StitchLog stitches;
+    double time_s = 0.0;
     EventSink sink;
     bool lagged = false;
     std::vector<RenderObject> vesselRender;
@@ -89,6 +92,16 @@ Simulation::Simulation(const SceneDef& scene, const SimulationOptions& options, 
     if (CollisionStage::needed(d->scene))
         d->collision = std::make_unique<CollisionStage>(d->scene, d->hands, d->tissue.get(), d->suture.get());
     if (d->tissue && d->suture) d->tissue->connect(&d->suture->output());
+    if (d->tissue) {
+        std::vector<StitchVessel> sv;
+        for (int v = 0; v < d->tissue->vesselCount(); ++v) {
+            const VesselDef& vd = d->tissue->vesselDef(v);
+            const Vec3 axis = vd.axis.normalized();
+            sv.push_back({d->tissue->vesselName(v), &d->tissue->mesh(v), vd.origin + axis * vd.length_mm, axis,
+                          vd.outerRadius_mm, vd.wallThickness_mm});
+        }
+        d->stitches = StitchLog(std::move(sv));
+    }
     if (d->suture && d->collision) d->suture->connect(&d->collision->output());
     if (d->tissue) d->runner.add(*d->tissue);
     if (d->suture) d->runner.add(*d->suture);
@@ -120,6 +133,7 @@ void Simulation::Impl::onBoundary(const StepContext& ctx)
         events.clear();
         runtimeEventsSeen = 0;
         metrics.reset();
+        stitches.reset();
         lagged = false;
     }
     const std::size_t before = events.size();
@@ -149,6 +163,10 @@ void Simulation::Impl::onBoundary(const StepContext& ctx)
         const CollisionOutput& c = collision->output().latest();
         events.insert(events.end(), c.events.begin(), c.events.end());
     }
+    std::vector<SimEvent> derived;
+    for (std::size_t k = before; k < events.size(); ++k) stitches.observe(events[k], derived);
+    events.insert(events.end(), std::make_move_iterator(derived.begin()), std::make_move_iterator(derived.end()));
+    time_s = ctx.time_s;
     metrics.observeStep(ctx.time_s, ctx.dt_s, ctx.instruments, strain);
     for (std::size_t k = before; k < events.size(); ++k) metrics.observeEvent(events[k]);
     if (sink) sink(ctx, std::span<const SimEvent>(events.data() + before, events.size() - before));
@@ -221,7 +239,14 @@ std::vector<std::string> Simulation::stageNames() const
 }
 
 const std::vector<SimEvent>& Simulation::events() const { return d->events; }
-std::vector<MetricValue> Simulation::metrics() const { return d->metrics.values(); }
+std::vector<MetricValue> Simulation::metrics() const
+{
+    std::vector<MetricValue> all = d->metrics.values();
+    for (MetricValue& m : d->stitches.values(d->time_s)) all.push_back(std::move(m));
+    return all;
+}
+
+const StitchLog& Simulation::stitchLog() const { return d->stitches; }
 std::string Simulation::stateHash() const { return hashHex(d->loop->stateHash()); }
 void Simulation::setEventSink(EventSink sink) { d->sink = std::move(sink); }
 

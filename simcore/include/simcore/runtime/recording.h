@@ -14,7 +14,7 @@
 
 namespace simcore {
 
-constexpr std::uint32_t kRecordingFormatVersion = 1;
+constexpr std::uint32_t kRecordingFormatVersion = 2;  // 2 added the jitter seed; 1 still reads
 
 struct RecordingHeader {
     std::string programVersion;    // simcore::version() of the recording program
@@ -25,6 +25,8 @@ struct RecordingHeader {
     std::string lessonContentHash;
     double dt_s = 1e-3;            // step length, s
     std::uint32_t threads = 1;     // informative: results do not depend on it
+    bool jittered = false;         // format 2: the scene's vessels were moved by jitterScene(jitterSeed)
+    std::uint64_t jitterSeed = 0;
 };
 
 struct StepSamples {

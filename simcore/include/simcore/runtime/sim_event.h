@@ -39,6 +39,11 @@ struct SimEvent {
         const EventField* f = field(key);
         return f && std::holds_alternative<std::string>(f->value) ? std::get<std::string>(f->value) : std::string();
     }
+    Vec3 vector(const std::string& key) const
+    {
+        const EventField* f = field(key);
+        return f && std::holds_alternative<Vec3>(f->value) ? std::get<Vec3>(f->value) : Vec3(Vec3::Zero());
+    }
 };
 
 }  // namespace simcore

@@ -15,6 +15,8 @@
 
 namespace simcore {
 
+class StitchLog;
+
 struct SimulationOptions {
     SimulationLoopDef loop;
     StageMode mode = StageMode::Lockstep;
@@ -49,7 +51,8 @@ public:
 
     // While the loop is idle, or from a step hook at the boundary.
     const std::vector<SimEvent>& events() const;
-    std::vector<MetricValue> metrics() const;
+    std::vector<MetricValue> metrics() const;  // RunMetrics' keys, then the StitchLog's
+    const StitchLog& stitchLog() const;
     std::string stateHash() const;
     std::vector<ObjectNodes> objectNodes() const;
     // false when lag, a tracker dropout or a numerical recovery makes the attempt

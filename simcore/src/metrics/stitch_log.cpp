@@ -1,0 +1,194 @@
+#include <simcore/metrics/stitch_log.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace simcore {
+
+StitchLog::StitchLog(std::vector<StitchVessel> vessels) : vessels_(std::move(vessels)) {}
+
+void StitchLog::reset()
+{
+    stitches_.clear();
+    entry_ = OpenEntry{};
+    backWall_ = 0;
+}
+
+int StitchLog::vesselIndex(const std::string& name) const
+{
+    for (std::size_t v = 0; v < vessels_.size(); ++v)
+        if (vessels_[v].name == name) return static_cast<int>(v);
+    return -1;
+}
+
+Vec3 StitchLog::restPointOf(int vessel, int triangle, const Vec3& barycentric) const
+{
+    const MassSpringTemplate& m = *vessels_[vessel].mesh;
+    if (triangle < 0 || triangle >= static_cast<int>(m.triangles.size())) return vessels_[vessel].cutCentre_mm;
+    const auto& tri = m.triangles[triangle];
+    return barycentric.x() * m.restPositions[tri[0]] + barycentric.y() * m.restPositions[tri[1]] +
+           barycentric.z() * m.restPositions[tri[2]];
+}
+
+double StitchLog::biteOf(int vessel, const Vec3& restPoint) const
+{
+    const StitchVessel& v = vessels_[vessel];
+    return (v.cutCentre_mm - restPoint).dot(v.axis);
+}
+
+double StitchLog::angleOf(int vessel, const Vec3& restPoint) const
+{
+    const StitchVessel& v = vessels_[vessel];
+    Vec3 r = restPoint - v.cutCentre_mm;
+    r -= r.dot(v.axis) * v.axis;
+    // One frame for every vessel, so the two ends of a stitch agree on where it is.
+    const Vec3 a0 = vessels_.front().axis;
+    Vec3 up = Vec3::UnitZ() - Vec3::UnitZ().dot(a0) * a0;
+    if (up.norm() < 1e-6) up = Vec3::UnitY() - Vec3::UnitY().dot(a0) * a0;
+    up.normalize();
+    const Vec3 side = a0.cross(up);
+    return std::atan2(r.dot(side), r.dot(up)) * 180.0 / std::numbers::pi;
+}
+
+Stitch& StitchLog::current(double t)
+{
+    if (stitches_.empty() || stitches_.back().complete) {
+        stitches_.emplace_back();
+        stitches_.back().start_s = t;
+    }
+    return stitches_.back();
+}
+
+void StitchLog::observe(const SimEvent& e, std::vector<SimEvent>& derived)
+{
+    const bool isEntry = e.type == "needle_entry";
+    if (!isEntry && e.type != "needle_exit") return;
+    const int v = vesselIndex(e.text("object"));
+    if (v < 0) return;
+    const std::string face = e.text("face");
+    if (face != "outer" && face != "lumen") return;  // a cut-end or clamp face is no wall pass
+    const Vec3 restPoint = restPointOf(v, static_cast<int>(e.number("triangle", -1)), e.vector("barycentric"));
+    if (isEntry) {
+        entry_ = OpenEntry{true, v, face == "outer", restPoint, e.number("angle_error_deg"), e.t};
+        return;
+    }
+    // An exit through the face it came in by is a partial-thickness bite: no pass.
+    const bool through = entry_.open && entry_.vessel == v && (face == "lumen") == entry_.fromOuter;
+    const OpenEntry in = entry_;
+    entry_.open = false;
+    if (!through) return;
+
+    Stitch& st = current(in.t);
+    StitchPass pass;
+    pass.vessel = vessels_[v].name;
+    pass.inward = in.fromOuter;
+    pass.bite_mm = biteOf(v, in.restPoint);
+    pass.angle_deg = angleOf(v, in.restPoint);
+    pass.entryAngleError_deg = in.angleError_deg;
+    pass.exitAngleError_deg = e.number("angle_error_deg");
+    pass.entry_s = in.t;
+    pass.exit_s = e.t;
+    const bool backWall = !st.passes.empty() && st.passes.back().vessel == pass.vessel && st.passes.back().inward && !pass.inward;
+    st.passes.push_back(pass);
+    derived.push_back(SimEvent{e.t, "full_thickness_pass", {}}
+                          .with("object", pass.vessel)
+                          .with("direction", std::string(pass.inward ? "inward" : "outward"))
+                          .with("bite_mm", pass.bite_mm)
+                          .with("position_deg", pass.angle_deg)
+                          .with("entry_angle_error_deg", pass.entryAngleError_deg)
+                          .with("exit_angle_error_deg", pass.exitAngleError_deg));
+    if (backWall) {
+        st.backWallCatch = true;
+        ++backWall_;
+        derived.push_back(SimEvent{e.t, "back_wall_catch", {}}.with("object", pass.vessel).with("point_mm", e.vector("point_mm")));
+    }
+    if (st.passes.front().vessel != pass.vessel) {
+        st.complete = true;
+        st.complete_s = e.t;
+        derived.push_back(SimEvent{e.t, "stitch_complete", {}}
+                              .with("stitch", double(completeCount() - 1))
+                              .with("bite_mm", st.firstBite_mm())
+                              .with("bite_second_mm", st.secondBite_mm())
+                              .with("position_deg", st.passes.front().angle_deg));
+    }
+}
+
+void StitchLog::setKnot(int stitch, const std::string& label, int throws, double loop_mm)
+{
+    int k = 0;
+    for (Stitch& st : stitches_) {
+        if (!st.complete) continue;
+        if (k++ != stitch) continue;
+        st.knot = label;
+        st.knotThrows = throws;
+        st.knotLoop_mm = loop_mm;
+    }
+}
+
+int StitchLog::completeCount() const
+{
+    return static_cast<int>(std::count_if(stitches_.begin(), stitches_.end(), [](const Stitch& s) { return s.complete; }));
+}
+
+std::vector<MetricValue> StitchLog::values(double endTime_s) const
+{
+    std::vector<double> entry, exit, bite, bite2, symmetry, position, loops, perStitch, throws;
+    std::vector<std::string> knots;
+    std::vector<const Stitch*> done;
+    for (const Stitch& st : stitches_)
+        if (st.complete) done.push_back(&st);
+    for (std::size_t k = 0; k < done.size(); ++k) {
+        const Stitch& st = *done[k];
+        entry.push_back(st.passes.front().entryAngleError_deg);
+        exit.push_back(st.passes.back().exitAngleError_deg);
+        bite.push_back(st.firstBite_mm());
+        bite2.push_back(st.secondBite_mm());
+        symmetry.push_back(std::abs(st.firstBite_mm() - st.secondBite_mm()));
+        position.push_back(st.passes.front().angle_deg);
+        knots.push_back(st.knot);
+        throws.push_back(st.knotThrows);
+        loops.push_back(st.knotLoop_mm);
+        // A stitch lasts until the next one starts (its knot and any cutting belong to it).
+        const double end = k + 1 < done.size() ? done[k + 1]->start_s : endTime_s;
+        perStitch.push_back(end - st.start_s);
+    }
+    // Spacing: arc along the outer surface between stitches next to each other
+    // around the circumference; the gap that closes the circle is not a spacing
+    // until the stitches go all the way round (then it is the last one).
+    std::vector<double> sorted = position, spacing;
+    std::sort(sorted.begin(), sorted.end());
+    const double radius = vessels_.empty() ? 0.0 : vessels_.front().outerRadius_mm;
+    for (std::size_t k = 1; k < sorted.size(); ++k) spacing.push_back((sorted[k] - sorted[k - 1]) * std::numbers::pi / 180.0 * radius);
+    if (sorted.size() >= 3) {
+        const double wrap = 360.0 - (sorted.back() - sorted.front());
+        const double widest = spacing.empty() ? 0.0 : *std::max_element(spacing.begin(), spacing.end());
+        if (wrap * std::numbers::pi / 180.0 * radius <= 1.5 * widest) spacing.push_back(wrap * std::numbers::pi / 180.0 * radius);
+    }
+    double evenness = 0.0;
+    if (spacing.size() >= 2) {
+        double mean = 0.0, var = 0.0;
+        for (double s : spacing) mean += s;
+        mean /= double(spacing.size());
+        for (double s : spacing) var += (s - mean) * (s - mean);
+        evenness = mean > 0.0 ? std::sqrt(var / double(spacing.size())) / mean : 0.0;
+    }
+    return {
+        {"stitches", "count", std::int64_t(done.size())},
+        {"entry_angle_error_deg", "deg", entry},
+        {"exit_angle_error_deg", "deg", exit},
+        {"bite_mm", "mm", bite},
+        {"bite_second_mm", "mm", bite2},
+        {"bite_symmetry_mm", "mm", symmetry},
+        {"stitch_position_deg", "deg", position},
+        {"stitch_spacing_mm", "mm", spacing},
+        {"spacing_unevenness", "", evenness},
+        {"back_wall_catches", "count", std::int64_t(backWall_)},
+        {"knots", "", knots},
+        {"knot_throws", "count", throws},
+        {"knot_loop_mm", "mm", loops},
+        {"time_per_stitch_s", "s", perStitch},
+    };
+}
+
+}  // namespace simcore
