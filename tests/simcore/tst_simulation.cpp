@@ -384,6 +384,15 @@ void TstSimulation::needleHolderDrivesTheNeedleThroughTheWall()
     QVERIFY2(in->number("angle_error_deg") < 2.0, qPrintable(QString::number(in->number("angle_error_deg"))));
     const Vec3 p = std::get<Vec3>(in->field("point_mm")->value);
     QVERIFY2((p - entry).norm() < 0.05, qPrintable(QString("entry %1 mm from the aimed point").arg((p - entry).norm())));
+    // One wall went through, outside in: a full-thickness pass whose bite is the
+    // entry's distance from the cut end (the vessel's far end, 1.5 mm along x).
+    QCOMPARE(count(r.events, "full_thickness_pass"), 1);
+    QCOMPARE(count(r.events, "stitch_complete"), 0);  // one vessel: half a stitch
+    const auto pass = std::find_if(r.events.begin(), r.events.end(), [](const SimEvent& e) { return e.type == "full_thickness_pass"; });
+    QCOMPARE(pass->text("direction"), std::string("inward"));
+    const double bite = v.origin.x() + v.length_mm - p.x();
+    QVERIFY2(std::abs(pass->number("bite_mm") - bite) < 0.01, qPrintable(QString("bite %1, from the point %2").arg(pass->number("bite_mm")).arg(bite)));
+    QVERIFY(std::abs(bite - 1.5) < 0.05);
     // The needle tip ended inside the lumen, 0.3 mm of arc past the outer surface.
     const Vec3 tip = r.nodes[1].positions[0];
     const double radial = Vec2(tip.y() - axisCentre.y(), tip.z() - axisCentre.z()).norm();
