@@ -7,6 +7,7 @@
 
 #include <simcore/definition_error.h>
 #include <simcore/metrics/stitch_log.h>
+#include <simcore/suture/knot.h>
 #include <simcore/runtime/render_snapshot.h>
 
 #include <cmath>
@@ -70,6 +71,7 @@ struct Simulation::Impl {
     std::array<std::vector<RenderPart>, kInstrumentCount> parts;
 
     void onBoundary(const StepContext& ctx);
+    StitchLog stitchesWithKnots() const;
     void snapshot(RenderSnapshot& s, const StepContext& ctx) const;
     std::string instrumentOf(Instrument hand) const
     {
@@ -239,10 +241,60 @@ std::vector<std::string> Simulation::stageNames() const
 }
 
 const std::vector<SimEvent>& Simulation::events() const { return d->events; }
+namespace {
+
+// Thread either side of a stitch's two pierces that its knot can use: three
+// throws wound round a forceps take about 1.5 mm each.
+constexpr double kKnotReach_mm = 5.0;
+
+int nodeAt(const std::vector<double>& rest, double s)
+{
+    double arc = 0.0;
+    for (std::size_t i = 0; i < rest.size(); ++i) {
+        if (arc + rest[i] > s) return static_cast<int>(i);
+        arc += rest[i];
+    }
+    return static_cast<int>(rest.size());
+}
+
+}  // namespace
+
+StitchLog Simulation::Impl::stitchesWithKnots() const
+{
+    StitchLog log = stitches;
+    if (!suture) return log;
+    const std::vector<SutureStage::Pierce> pierces = suture->pierces();
+    const Suture& thread = suture->suture();
+    auto find = [&](double t, const std::string& vessel, bool entering) -> const SutureStage::Pierce* {
+        for (const auto& p : pierces)
+            if (p.t == t && p.entering == entering && p.active && tissue->vesselName(p.vessel) == vessel) return &p;
+        return nullptr;
+    };
+    int k = 0;
+    for (const Stitch& st : stitches.stitches()) {
+        if (!st.complete) continue;
+        // The first pass went in at the first vessel, the last came out of the second.
+        const auto* a = find(st.passes.front().entry_s, st.passes.front().vessel, true);
+        const auto* b = find(st.passes.back().exit_s, st.passes.back().vessel, false);
+        if (a && b && a->piece == b->piece) {
+            const auto& x = thread.positions(a->piece);
+            const auto& rest = thread.restLengths(a->piece);
+            const int i0 = std::max(0, nodeAt(rest, std::min(a->s, b->s) - kKnotReach_mm));
+            const int i1 = std::min(static_cast<int>(x.size()) - 1, nodeAt(rest, std::max(a->s, b->s) + kKnotReach_mm) + 1);
+            const std::vector<Vec3> local(x.begin() + i0, x.begin() + i1 + 1);
+            // The microscope looks down; the knot type does not depend on the view.
+            const KnotResult r = recogniseKnot(local, Vec3::UnitZ());
+            log.setKnot(k, r.recognised ? r.label : std::string("none"), r.throws, r.loopLength_mm);
+        }
+        ++k;
+    }
+    return log;
+}
+
 std::vector<MetricValue> Simulation::metrics() const
 {
     std::vector<MetricValue> all = d->metrics.values();
-    for (MetricValue& m : d->stitches.values(d->time_s)) all.push_back(std::move(m));
+    for (MetricValue& m : d->stitchesWithKnots().values(d->time_s)) all.push_back(std::move(m));
     return all;
 }
 

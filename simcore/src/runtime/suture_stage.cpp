@@ -49,6 +49,7 @@ void SutureStage::reset()
     suture_ = Suture(def_.suture, def_.swage_mm, def_.direction, def_.needleSide);
     for (auto& h : holds_) h = Hold{};
     pierceIds_.clear();
+    pierceLog_.clear();
     SutureOutput init;
     for (int p = 0; p < suture_.pieceCount(); ++p) init.pieces.push_back(suture_.positions(p));
     init.needleEdges = suture_.needleEdgeCount(0);
@@ -177,6 +178,7 @@ void SutureStage::addPierces(const StepContext& ctx, SutureOutput& out)
         anchor.nodes = tissue_->mesh(c.vessel).triangles[c.triangle];
         anchor.barycentric = c.barycentric;
         pierceIds_.push_back(suture_.pierce(0, t * suture_.restLengths(0)[0], anchor));
+        pierceLog_.push_back({ctx.time_s, c.vessel, c.entering});
         // Perpendicular is ideal; the angle is between the needle's path and the face normal.
         const double cosine = std::min(1.0, std::abs(c.direction.dot(c.normal)));
         const double angle = std::acos(cosine) * 180.0 / 3.14159265358979323846;
@@ -228,6 +230,18 @@ void SutureStage::step(const StepContext& ctx)
     addPierces(ctx, out);
     suture_.step(ctx.dt_s);
     fillOutput(ctx, out);
+}
+
+std::vector<SutureStage::Pierce> SutureStage::pierces() const
+{
+    std::vector<Pierce> out = pierceLog_;
+    for (std::size_t k = 0; k < out.size(); ++k) {
+        const ConstraintState& c = suture_.constraint(pierceIds_[k]);
+        out[k].active = c.active;
+        out[k].piece = c.piece;
+        out[k].s = c.s;
+    }
+    return out;
 }
 
 std::uint64_t SutureStage::stateHash() const

@@ -26,6 +26,18 @@ public:
     std::uint64_t stateHash() const override;
 
     const DoubleBuffered<SutureOutput>& output() const { return out_; }
+
+    // Every pierce so far with where it holds the thread now (while the loop is idle).
+    struct Pierce {
+        double t = 0.0;  // s, step of the crossing
+        int vessel = -1;
+        bool entering = true;
+        bool active = false;  // false: the thread slid out
+        int piece = 0;
+        double s = 0.0;  // mm along the piece
+    };
+    std::vector<Pierce> pierces() const;
+    const Suture& suture() const { return suture_; }
     const SutureObjectDef& def() const { return def_; }
 
 private:
@@ -52,6 +64,7 @@ private:
     Suture suture_;
     std::array<Hold, kInstrumentCount> holds_;
     std::vector<int> pierceIds_;
+    std::vector<Pierce> pierceLog_;  // t, vessel, entering of each pierceIds_ entry
     DoubleBuffered<SutureOutput> out_;
 };
 
