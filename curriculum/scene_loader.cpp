@@ -36,13 +36,15 @@ LoadedScene parseScene(const QString& file, const QByteArray& bytes)
         const std::string n = name.toStdString();
         if (type == QLatin1String("vessel")) {
             out.def.vessels.push_back({n, readVessel(o)});
+        } else if (type == QLatin1String("membrane")) {
+            out.def.vessels.push_back({n, readMembrane(o)});
         } else if (type == QLatin1String("suture")) {
             if (out.def.suture) o.fail(QStringLiteral("type"), QStringLiteral("a scene holds one suture"));
             out.def.suture = readSuture(o, n);
         } else if (type == QLatin1String("instrument")) {
             out.def.instruments.push_back(readInstrument(o, n));
         } else {
-            o.fail(QStringLiteral("type"), QStringLiteral("unknown object type '%1' (known: vessel, suture, instrument)").arg(type));
+            o.fail(QStringLiteral("type"), QStringLiteral("unknown object type '%1' (known: vessel, membrane, suture, instrument)").arg(type));
         }
     }
     if (root.has(QStringLiteral("interactions")))

@@ -55,6 +55,29 @@ simcore::VesselDef readVessel(const JsonReader& o)
     return d;
 }
 
+simcore::VesselDef readMembrane(const JsonReader& o)
+{
+    simcore::VesselDef d = simcore::defaultVesselDef();
+    d.shape = simcore::VesselShape::Sheet;
+    d.width_mm = o.number(QStringLiteral("width_mm"), d.width_mm, 0.1, 200.0);
+    d.wallThickness_mm = o.number(QStringLiteral("thickness_mm"), 0.15, 0.01, 5.0);
+    d.length_mm = o.number(QStringLiteral("length_mm"), 3.0, 0.1, 100.0);
+    d.rings = o.integer(QStringLiteral("rows"), 20, 2, 2000);
+    d.nodesPerRing = o.integer(QStringLiteral("nodes_across"), 30, 3, 2000);
+    d.youngsModulus_MPa = o.number(QStringLiteral("youngs_modulus_mpa"), d.youngsModulus_MPa, 1e-4, 1e3);
+    d.stiffening = o.number(QStringLiteral("stiffening"), d.stiffening, 0.0, 100.0);
+    d.density_g_per_mm3 = o.number(QStringLiteral("density_g_per_mm3"), d.density_g_per_mm3, 1e-6, 1.0);
+    d.damping_per_s = o.number(QStringLiteral("damping_per_s"), d.damping_per_s, 0.0, 1e6);
+    d.clampStart = o.boolean(QStringLiteral("clamp_far_edge"), true);
+    d.clampEnd = false;  // the slit edge is free: that is where the needle goes
+    d.clampSides = o.boolean(QStringLiteral("clamp_sides"), d.clampSides);
+    d.origin = readVec3(o, QStringLiteral("origin_mm"), d.origin);
+    d.axis = readDirection(o, QStringLiteral("axis"), d.axis);
+    if (std::abs(d.axis.z()) > 0.9)
+        o.fail(QStringLiteral("axis"), QStringLiteral("must run along the table (a membrane lies flat, its upper face towards +z)"));
+    return d;
+}
+
 simcore::SutureObjectDef readSuture(const JsonReader& o, const std::string& name)
 {
     simcore::SutureObjectDef d;

@@ -39,16 +39,41 @@ int sceneInfo(QStringList args)
             int fixed = 0;
             for (auto f : built.mesh.fixed) fixed += f;
             totalNodes += int(built.mesh.nodeCount());
-            objects.append(QJsonObject{{"name", QString::fromStdString(v.name)},
-                                       {"type", "vessel"},
+            const bool sheet = v.vessel.shape == simcore::VesselShape::Sheet;
+            QJsonObject o{{"name", QString::fromStdString(v.name)},
+                                       {"type", sheet ? "membrane" : "vessel"},
                                        {"nodes", int(built.mesh.nodeCount())},
                                        {"fixed_nodes", fixed},
                                        {"links", int(built.mesh.linkCount())},
                                        {"triangles", int(built.mesh.triangles.size())},
                                        {"outer_radius_mm", v.vessel.outerRadius_mm},
                                        {"wall_thickness_mm", v.vessel.wallThickness_mm},
-                                       {"length_mm", v.vessel.length_mm}});
+                                       {"length_mm", v.vessel.length_mm}};
+            if (sheet) {
+                o.remove(QStringLiteral("outer_radius_mm"));
+                o.remove(QStringLiteral("wall_thickness_mm"));
+                o.insert(QStringLiteral("width_mm"), v.vessel.width_mm);
+                o.insert(QStringLiteral("thickness_mm"), v.vessel.wallThickness_mm);
+            }
+            objects.append(o);
         }
+        if (scene.def.suture) {
+            const simcore::SutureObjectDef& s = *scene.def.suture;
+            objects.append(QJsonObject{{"name", QString::fromStdString(s.name)},
+                                       {"type", "suture"},
+                                       {"length_mm", s.suture.length_mm},
+                                       {"segment_length_mm", s.suture.segmentLength_mm},
+                                       {"diameter_mm", s.suture.diameter_mm},
+                                       {"needle_chord_mm", s.suture.needleChord_mm},
+                                       {"held_by", QString::fromStdString(s.heldBy)}});
+        }
+        for (const simcore::InstrumentObjectDef& i : scene.def.instruments)
+            objects.append(QJsonObject{{"name", QString::fromStdString(i.name)},
+                                       {"type", "instrument"},
+                                       {"tool", i.tool.kind == simcore::ToolKind::NeedleHolder  ? "needle_holder"
+                                                : i.tool.kind == simcore::ToolKind::MicroScissors ? "micro_scissors"
+                                                                                                  : "forceps"},
+                                       {"hand", i.hand == simcore::Instrument::Left ? "left" : "right"}});
         doc.insert(QStringLiteral("scene"), QJsonObject{{"name", QString::fromStdString(scene.def.name)},
                                                         {"title", scene.title},
                                                         {"content_hash", QString::fromLatin1(scene.contentHash)}});

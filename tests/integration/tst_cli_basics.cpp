@@ -36,8 +36,13 @@ void TstCliBasics::sceneInfoOfLesson()
     QCOMPARE(o.value("lesson").toObject().value("id").toString(), QStringLiteral("handling-basics"));
     QCOMPARE(o.value("scene").toObject().value("name").toString(), QStringLiteral("vessel-handling"));
     const QJsonArray objects = o.value("objects").toArray();
-    QCOMPARE(objects.size(), 1);
+    // The vessel first, then the scene's two forceps.
+    QCOMPARE(objects.size(), 3);
+    QCOMPARE(objects.at(1).toObject().value("type").toString(), QStringLiteral("instrument"));
+    QCOMPARE(objects.at(1).toObject().value("tool").toString(), QStringLiteral("forceps"));
+    QCOMPARE(objects.at(2).toObject().value("hand").toString(), QStringLiteral("right"));
     const QJsonObject v = objects.at(0).toObject();
+    QCOMPARE(v.value("type").toString(), QStringLiteral("vessel"));
     // 2 hulls x 30 rings x 24 nodes, the first ring of both hulls clamped
     QCOMPARE(v.value("nodes").toInt(), 1440);
     QCOMPARE(v.value("fixed_nodes").toInt(), 48);

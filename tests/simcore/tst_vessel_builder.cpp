@@ -16,6 +16,7 @@ private slots:
     void hullRadiiAndClamps();
     void surfaceIsClosedAndOutward();
     void massMatchesDensity();
+    void sheetIsAClosedFlatSlab();
     void refusesBadDefinitions_data();
     void refusesBadDefinitions();
 };
@@ -90,6 +91,56 @@ void TstVesselBuilder::massMatchesDensity()
     const double expected = d.density_g_per_mm3 * std::numbers::pi
         * (d.outerRadius_mm * d.outerRadius_mm - ri * ri) * d.length_mm;
     QVERIFY(std::abs(total - expected) < 1e-12 * expected);
+}
+
+void TstVesselBuilder::sheetIsAClosedFlatSlab()
+{
+    VesselDef d = defaultVesselDef();
+    d.shape = VesselShape::Sheet;
+    d.width_mm = 4.0;
+    d.wallThickness_mm = 0.15;
+    d.length_mm = 3.0;
+    d.rings = 16;
+    d.nodesPerRing = 21;
+    d.origin = Vec3(-3.1, 0, 0);
+    d.axis = Vec3(1, 0, 0);
+    const auto v = buildVessel(d);
+    QCOMPARE(v.mesh.nodeCount(), std::size_t(2 * 16 * 21));
+    for (int k = 0; k < 21; ++k) {
+        // Upper face at +t/2, lower at -t/2, evenly across y in [-2, 2].
+        QVERIFY(std::abs(v.mesh.restPositions[v.layout.node(0, 3, k)].z() - 0.075) < 1e-12);
+        QVERIFY(std::abs(v.mesh.restPositions[v.layout.node(1, 3, k)].z() + 0.075) < 1e-12);
+        QVERIFY(std::abs(std::abs(v.mesh.restPositions[v.layout.node(0, 3, k)].y()) - std::abs(-2.0 + 0.2 * k)) < 1e-12);
+    }
+    // Closed and consistently oriented, like the tube.
+    std::map<std::pair<int, int>, int> directed;
+    for (const auto& t : v.mesh.triangles)
+        for (int e = 0; e < 3; ++e) ++directed[{t[e], t[(e + 1) % 3]}];
+    for (const auto& [edge, count] : directed) {
+        QCOMPARE(count, 1);
+        QVERIFY(directed.count({edge.second, edge.first}) == 1);
+    }
+    // Its outward volume is the slab's, and the faces point the way their tags say.
+    double vol = 0;
+    for (std::size_t t = 0; t < v.mesh.triangles.size(); ++t) {
+        const auto& tri = v.mesh.triangles[t];
+        const Vec3& a = v.mesh.restPositions[tri[0]];
+        const Vec3& b = v.mesh.restPositions[tri[1]];
+        const Vec3& c = v.mesh.restPositions[tri[2]];
+        vol += a.dot(b.cross(c)) / 6.0;
+        const Vec3 n = (b - a).cross(c - a).normalized();
+        if (v.mesh.triangleTags[t] == SurfaceTag::Outer) QVERIFY(n.z() > 0.999);
+        if (v.mesh.triangleTags[t] == SurfaceTag::Lumen) QVERIFY(n.z() < -0.999);
+    }
+    QVERIFY(std::abs(vol - 4.0 * 0.15 * 3.0) < 1e-9);
+    // The far edge and both sides are held; the slit edge (last row) is free.
+    int fixed = 0;
+    for (auto f : v.mesh.fixed) fixed += f;
+    QCOMPARE(fixed, 2 * (21 + 2 * 15));
+    QCOMPARE(int(v.mesh.fixed[v.layout.node(0, 15, 10)]), 0);
+    double total = 0;
+    for (double m : v.mesh.masses) total += m;
+    QVERIFY(std::abs(total - d.density_g_per_mm3 * 4.0 * 0.15 * 3.0) < 1e-12 * total);
 }
 
 void TstVesselBuilder::refusesBadDefinitions_data()

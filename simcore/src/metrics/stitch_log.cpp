@@ -51,6 +51,18 @@ double StitchLog::angleOf(int vessel, const Vec3& restPoint) const
     return std::atan2(r.dot(side), r.dot(up)) * 180.0 / std::numbers::pi;
 }
 
+double StitchLog::alongOf(int vessel, const Vec3& restPoint) const
+{
+    const StitchVessel& v = vessels_[vessel];
+    if (!v.flat) return angleOf(vessel, restPoint) * std::numbers::pi / 180.0 * vessels_.front().outerRadius_mm;
+    // Across the sheet: the cut edge's direction, one for both halves of the slit.
+    const Vec3 a0 = vessels_.front().axis;
+    Vec3 up = Vec3::UnitZ() - Vec3::UnitZ().dot(a0) * a0;
+    if (up.norm() < 1e-6) up = Vec3::UnitY() - Vec3::UnitY().dot(a0) * a0;
+    const Vec3 across = a0.cross(up.normalized());
+    return (restPoint - v.cutCentre_mm).dot(across);
+}
+
 Stitch& StitchLog::current(double t)
 {
     if (stitches_.empty() || stitches_.back().complete) {
@@ -84,7 +96,8 @@ void StitchLog::observe(const SimEvent& e, std::vector<SimEvent>& derived)
     pass.vessel = vessels_[v].name;
     pass.inward = in.fromOuter;
     pass.bite_mm = biteOf(v, in.restPoint);
-    pass.angle_deg = angleOf(v, in.restPoint);
+    pass.angle_deg = vessels_[v].flat ? 0.0 : angleOf(v, in.restPoint);
+    pass.along_mm = alongOf(v, in.restPoint);
     pass.entryAngleError_deg = in.angleError_deg;
     pass.exitAngleError_deg = e.number("angle_error_deg");
     pass.entry_s = in.t;
@@ -133,7 +146,7 @@ int StitchLog::completeCount() const
 
 std::vector<MetricValue> StitchLog::values(double endTime_s) const
 {
-    std::vector<double> entry, exit, bite, bite2, symmetry, position, loops, perStitch, throws;
+    std::vector<double> entry, exit, bite, bite2, symmetry, position, along, loops, perStitch, throws;
     std::vector<std::string> knots;
     std::vector<const Stitch*> done;
     for (const Stitch& st : stitches_)
@@ -146,6 +159,7 @@ std::vector<MetricValue> StitchLog::values(double endTime_s) const
         bite2.push_back(st.secondBite_mm());
         symmetry.push_back(std::abs(st.firstBite_mm() - st.secondBite_mm()));
         position.push_back(st.passes.front().angle_deg);
+        along.push_back(st.passes.front().along_mm);
         knots.push_back(st.knot);
         throws.push_back(st.knotThrows);
         loops.push_back(st.knotLoop_mm);
@@ -156,14 +170,14 @@ std::vector<MetricValue> StitchLog::values(double endTime_s) const
     // Spacing: arc along the outer surface between stitches next to each other
     // around the circumference; the gap that closes the circle is not a spacing
     // until the stitches go all the way round (then it is the last one).
-    std::vector<double> sorted = position, spacing;
+    std::vector<double> sorted = along, spacing;
     std::sort(sorted.begin(), sorted.end());
-    const double radius = vessels_.empty() ? 0.0 : vessels_.front().outerRadius_mm;
-    for (std::size_t k = 1; k < sorted.size(); ++k) spacing.push_back((sorted[k] - sorted[k - 1]) * std::numbers::pi / 180.0 * radius);
-    if (sorted.size() >= 3) {
-        const double wrap = 360.0 - (sorted.back() - sorted.front());
-        const double widest = spacing.empty() ? 0.0 : *std::max_element(spacing.begin(), spacing.end());
-        if (wrap * std::numbers::pi / 180.0 * radius <= 1.5 * widest) spacing.push_back(wrap * std::numbers::pi / 180.0 * radius);
+    for (std::size_t k = 1; k < sorted.size(); ++k) spacing.push_back(sorted[k] - sorted[k - 1]);
+    const bool round = !vessels_.empty() && !vessels_.front().flat;
+    if (round && sorted.size() >= 3) {
+        const double wrap = 2.0 * std::numbers::pi * vessels_.front().outerRadius_mm - (sorted.back() - sorted.front());
+        const double widest = *std::max_element(spacing.begin(), spacing.end());
+        if (wrap <= 1.5 * widest) spacing.push_back(wrap);
     }
     double evenness = 0.0;
     if (spacing.size() >= 2) {
@@ -181,6 +195,7 @@ std::vector<MetricValue> StitchLog::values(double endTime_s) const
         {"bite_second_mm", "mm", bite2},
         {"bite_symmetry_mm", "mm", symmetry},
         {"stitch_position_deg", "deg", position},
+        {"stitch_position_mm", "mm", along},
         {"stitch_spacing_mm", "mm", spacing},
         {"spacing_unevenness", "", evenness},
         {"back_wall_catches", "count", std::int64_t(backWall_)},

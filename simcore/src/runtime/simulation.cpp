@@ -100,7 +100,7 @@ Simulation::Simulation(const SceneDef& scene, const SimulationOptions& options, 
             const VesselDef& vd = d->tissue->vesselDef(v);
             const Vec3 axis = vd.axis.normalized();
             sv.push_back({d->tissue->vesselName(v), &d->tissue->mesh(v), vd.origin + axis * vd.length_mm, axis,
-                          vd.outerRadius_mm, vd.wallThickness_mm});
+                          vd.outerRadius_mm, vd.wallThickness_mm, vd.shape == VesselShape::Sheet});
         }
         d->stitches = StitchLog(std::move(sv));
     }

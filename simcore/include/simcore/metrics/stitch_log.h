@@ -13,7 +13,9 @@
 // how the tissue happened to be stretched when it was taken:
 //   bite = axial distance of the point from the vessel's cut plane,
 //   angle = position around the anastomosis axis (the first vessel's axis),
-//           from the scene's +z projected onto the cross-section.
+//           from the scene's +z projected onto the cross-section;
+//   along = position along the cut edge (the arc for a vessel, the distance
+//           across a flat membrane), what stitch spacing is measured in.
 #include <simcore/metrics/run_metrics.h>
 #include <simcore/runtime/sim_event.h>
 #include <simcore/tissue/mass_spring.h>
@@ -30,13 +32,15 @@ struct StitchVessel {
     Vec3 axis = Vec3::UnitX();                 // unit, from the clamp towards the cut
     double outerRadius_mm = 0.5;
     double wallThickness_mm = 0.125;
+    bool flat = false;  // a membrane: positions run along the straight cut edge, not round an axis
 };
 
 struct StitchPass {
     std::string vessel;
     bool inward = true;        // outer face to lumen
     double bite_mm = 0.0;      // entry point's distance from the cut plane
-    double angle_deg = 0.0;    // entry point around the anastomosis axis, (-180, 180]
+    double angle_deg = 0.0;    // entry point around the anastomosis axis, (-180, 180]; 0 on a membrane
+    double along_mm = 0.0;     // entry point along the cut edge: arc from the +z line, or across a membrane
     double entryAngleError_deg = 0.0;
     double exitAngleError_deg = 0.0;
     double entry_s = 0.0, exit_s = 0.0;
@@ -73,6 +77,7 @@ public:
     // Material-frame bite and angle of a face point (exposed for tests and tools).
     double biteOf(int vessel, const Vec3& restPoint) const;
     double angleOf(int vessel, const Vec3& restPoint) const;
+    double alongOf(int vessel, const Vec3& restPoint) const;
     int vesselIndex(const std::string& name) const;
 
     // Keys: README, "Metrics" (stitches, entry_angle_error_deg, ..., knots).

@@ -2,9 +2,21 @@
 // Definition of a double-hulled vessel segment, every field with its unit.
 #include <simcore/math/vec.h>
 
+#include <cstdint>
+
 namespace simcore {
 
+// A tube is a vessel end; a sheet is a flat practice membrane of the same
+// double-layered construction: "rings" are rows across the sheet from its far
+// edge to its slit edge, "nodes per ring" run across it (width_mm), the outer
+// hull is the upper face (+ up, the first direction perpendicular to the axis
+// from +z), the lumen hull the lower face, wallThickness_mm the sheet's thickness.
+enum class VesselShape : std::uint8_t { Tube, Sheet };
+
 struct VesselDef {
+    VesselShape shape = VesselShape::Tube;
+    double width_mm = 4.0;             // sheet only: across the sheet, mm
+    bool clampSides = true;            // sheet only: the two side edges are held (a pinned practice pad)
     double outerRadius_mm = 0.5;       // 1 mm artery: outer diameter 1 mm
     double wallThickness_mm = 0.125;   // arterial wall of a 1 mm artery: 0.1-0.15 mm
     double length_mm = 6.0;            // from the clamp to the cut end
