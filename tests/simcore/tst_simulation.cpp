@@ -393,6 +393,15 @@ void TstSimulation::needleHolderDrivesTheNeedleThroughTheWall()
     const double bite = v.origin.x() + v.length_mm - p.x();
     QVERIFY2(std::abs(pass->number("bite_mm") - bite) < 0.01, qPrintable(QString("bite %1, from the point %2").arg(pass->number("bite_mm")).arg(bite)));
     QVERIFY(std::abs(bite - 1.5) < 0.05);
+    // The needle went on 0.3 mm of arc past the outer surface and stopped: the
+    // entry hole slid 0.3 mm along it, the exit hole (one wall thickness on) less.
+    std::vector<double> slid;
+    for (const SimEvent& e : r.events)
+        if (e.type == "thread_slide") slid.push_back(e.number("slid_mm"));
+    QCOMPARE(slid.size(), std::size_t(2));
+    std::sort(slid.begin(), slid.end());
+    QVERIFY2(std::abs(slid[1] - 0.3) < 0.03, qPrintable(QString::number(slid[1])));
+    QVERIFY2(slid[0] > 0.1 && slid[0] < slid[1] - 0.1, qPrintable(QString::number(slid[0])));
     // The needle tip ended inside the lumen, 0.3 mm of arc past the outer surface.
     const Vec3 tip = r.nodes[1].positions[0];
     const double radial = Vec2(tip.y() - axisCentre.y(), tip.z() - axisCentre.z()).norm();

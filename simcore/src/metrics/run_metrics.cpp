@@ -46,6 +46,7 @@ void RunMetrics::observeEvent(const SimEvent& e)
     else if (t == "tissue_tear") ++tears_;
     else if (t == "thread_break") ++breaks_;
     else if (t == "needle_drop") ++drops_;
+    else if (t == "knot_slipped") ++knotSlips_;
     else if (t == "instrument_collision") ++instrumentCollisions_;
     else if (t == "numerical_recovery") ++recoveries_;
     else if (t == "tracker_dropout") ++dropouts_;
@@ -75,6 +76,7 @@ std::vector<MetricValue> RunMetrics::values() const
         {"tissue_tears", "count", tears_},
         {"thread_breaks", "count", breaks_},
         {"needle_drops", "count", drops_},
+        {"knot_slips", "count", knotSlips_},
         {"needle_grasps", "count", needleGrasps_},
         {"grasps", "count", grasps_},
         {"needle_entries", "count", entries_},

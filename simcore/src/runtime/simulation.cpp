@@ -3,11 +3,11 @@
 #include "collision_stage.h"
 #include "hands.h"
 #include "suture_stage.h"
+#include "thread_watch.h"
 #include "tissue_stage.h"
 
 #include <simcore/definition_error.h>
 #include <simcore/metrics/stitch_log.h>
-#include <simcore/suture/knot.h>
 #include <simcore/runtime/render_snapshot.h>
 
 #include <cmath>
@@ -64,6 +64,7 @@ struct Simulation::Impl {
     std::size_t runtimeEventsSeen = 0;
     RunMetrics metrics;
     StitchLog stitches;
+    ThreadWatch threadWatch;
     double time_s = 0.0;
     EventSink sink;
     bool lagged = false;
@@ -136,6 +137,7 @@ void Simulation::Impl::onBoundary(const StepContext& ctx)
         runtimeEventsSeen = 0;
         metrics.reset();
         stitches.reset();
+        threadWatch.reset();
         lagged = false;
     }
     const std::size_t before = events.size();
@@ -167,6 +169,7 @@ void Simulation::Impl::onBoundary(const StepContext& ctx)
     }
     std::vector<SimEvent> derived;
     for (std::size_t k = before; k < events.size(); ++k) stitches.observe(events[k], derived);
+    if (suture && tissue) threadWatch.observe(ctx.time_s, *suture, *tissue, stitches, derived);
     events.insert(events.end(), std::make_move_iterator(derived.begin()), std::make_move_iterator(derived.end()));
     time_s = ctx.time_s;
     metrics.observeStep(ctx.time_s, ctx.dt_s, ctx.instruments, strain);
@@ -241,52 +244,16 @@ std::vector<std::string> Simulation::stageNames() const
 }
 
 const std::vector<SimEvent>& Simulation::events() const { return d->events; }
-namespace {
-
-// Thread either side of a stitch's two pierces that its knot can use: three
-// throws wound round a forceps take about 1.5 mm each.
-constexpr double kKnotReach_mm = 5.0;
-
-int nodeAt(const std::vector<double>& rest, double s)
-{
-    double arc = 0.0;
-    for (std::size_t i = 0; i < rest.size(); ++i) {
-        if (arc + rest[i] > s) return static_cast<int>(i);
-        arc += rest[i];
-    }
-    return static_cast<int>(rest.size());
-}
-
-}  // namespace
-
 StitchLog Simulation::Impl::stitchesWithKnots() const
 {
     StitchLog log = stitches;
-    if (!suture) return log;
+    if (!suture || !tissue) return log;
     const std::vector<SutureStage::Pierce> pierces = suture->pierces();
-    const Suture& thread = suture->suture();
-    auto find = [&](double t, const std::string& vessel, bool entering) -> const SutureStage::Pierce* {
-        for (const auto& p : pierces)
-            if (p.t == t && p.entering == entering && p.active && tissue->vesselName(p.vessel) == vessel) return &p;
-        return nullptr;
-    };
     int k = 0;
     for (const Stitch& st : stitches.stitches()) {
         if (!st.complete) continue;
-        // The first pass went in at the first vessel, the last came out of the second.
-        const auto* a = find(st.passes.front().entry_s, st.passes.front().vessel, true);
-        const auto* b = find(st.passes.back().exit_s, st.passes.back().vessel, false);
-        if (a && b && a->piece == b->piece) {
-            const auto& x = thread.positions(a->piece);
-            const auto& rest = thread.restLengths(a->piece);
-            const int i0 = std::max(0, nodeAt(rest, std::min(a->s, b->s) - kKnotReach_mm));
-            const int i1 = std::min(static_cast<int>(x.size()) - 1, nodeAt(rest, std::max(a->s, b->s) + kKnotReach_mm) + 1);
-            const std::vector<Vec3> local(x.begin() + i0, x.begin() + i1 + 1);
-            // The microscope looks down; the knot type does not depend on the view.
-            const KnotResult r = recogniseKnot(local, Vec3::UnitZ());
-            log.setKnot(k, r.recognised ? r.label : std::string("none"), r.throws, r.loopLength_mm);
-        }
-        ++k;
+        const KnotResult r = stitchKnot(st, pierces, suture->suture(), *tissue, ThreadWatchDef{}.knotReach_mm);
+        log.setKnot(k++, r.label, r.throws, r.loopLength_mm);
     }
     return log;
 }

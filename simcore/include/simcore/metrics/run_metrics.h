@@ -49,7 +49,7 @@ private:
     double windowElapsed_s_ = 0.0;
     double idle_s_ = 0.0;
     double maxStrain_ = 0.0;
-    std::int64_t overStrain_ = 0, tears_ = 0, breaks_ = 0, drops_ = 0, entries_ = 0, exits_ = 0;
+    std::int64_t overStrain_ = 0, tears_ = 0, breaks_ = 0, drops_ = 0, entries_ = 0, exits_ = 0, knotSlips_ = 0;
     std::int64_t instrumentCollisions_ = 0, grasps_ = 0, needleGrasps_ = 0, recoveries_ = 0, dropouts_ = 0;
     std::vector<double> entryAngles_, exitAngles_;
 };
