@@ -2,3 +2,5 @@ microsim_add_test(tst_cli_basics SOURCES tst_cli_basics.cpp cli_runner.h LIBS Qt
 add_dependencies(tst_cli_basics microsim-cli)
 microsim_add_test(tst_cli_run SOURCES tst_cli_run.cpp cli_runner.h LIBS Qt6::Core LABEL integration)
 add_dependencies(tst_cli_run microsim-cli)
+microsim_add_test(tst_golden SOURCES tst_golden.cpp golden_runs.h cli_runner.h LIBS Qt6::Core LABEL integration)
+add_dependencies(tst_golden microsim-cli)
