@@ -179,6 +179,9 @@ void TissueStage::step(const StepContext& ctx)
     out.maxStrain = 0.0;
     std::vector<std::uint8_t> touched(vessels_.size(), 0);
     std::vector<std::vector<std::int32_t>> poked(vessels_.size());
+    // The last published shape, before the tools move held nodes: what a failed
+    // solve falls back to (a held node may be where the failure came from).
+    for (Vessel& ves : vessels_) ves.before = ves.state.positions;
     applyGrips(ctx, touched, out);
     applyPokes(ctx, poked, touched);
     out.positions.resize(vessels_.size());
@@ -188,8 +191,7 @@ void TissueStage::step(const StepContext& ctx)
         Vessel& ves = vessels_[v];
         if (applyForces(v)) touched[v] = 1;
         if (touched[v] || ves.awake) {
-            std::vector<Vec3>& before = before_;
-            before = ves.state.positions;
+            const std::vector<Vec3>& before = ves.before;
             ves.solver->step(ves.state, solverDef_.iterationsPerStep);
             if (!finite(ves.state.positions)) {
                 // Never hand a non-finite shape on: keep the last good one and say so;

@@ -44,6 +44,7 @@ private:
         std::vector<Vec3> lastForces;  // external forces of the last solve, uN
         bool awake = false;            // the last solve still moved nodes
         double strain = 0.0;           // largest link strain of the current shape
+        std::vector<Vec3> before;      // positions at the start of the step, before any tool moved a node
     };
     struct Grip {
         GraspLatch latch;
@@ -60,7 +61,6 @@ private:
     Vec3 gravity_;
     std::vector<Vessel> vessels_;
     std::array<Grip, kInstrumentCount> grips_;
-    std::vector<Vec3> before_;  // scratch: a vessel's positions before its solve
     DoubleBuffered<TissueOutput> out_;
 };
 
