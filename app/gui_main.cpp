@@ -172,41 +172,49 @@ int main(int argc, char** argv)
     QApplication::setOrganizationName(QStringLiteral("MicroSim"));
     QApplication::setApplicationVersion(QStringLiteral(MICROSIM_VERSION_STRING));
 
+    // The help text is translated too: the language is wanted before the parser runs.
+    QString lang;
+    const QStringList args = QCoreApplication::arguments();
+    for (int i = 1; i < args.size(); ++i) {
+        if (args[i] == QLatin1String("--lang") && i + 1 < args.size()) lang = args[i + 1];
+        else if (args[i].startsWith(QLatin1String("--lang="))) lang = args[i].mid(7);
+    }
+    ui::installTranslations(app, lang);
+
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("MicroSim microvascular anastomosis simulator"));
+    parser.setApplicationDescription(QCoreApplication::translate("microsim", "MicroSim microvascular anastomosis simulator"));
     parser.addHelpOption();
     parser.addVersionOption();
-    const QCommandLineOption dbOption(QStringLiteral("db"), QStringLiteral("Database file (default: the user's data directory)."),
+    const QCommandLineOption dbOption(QStringLiteral("db"), QCoreApplication::translate("microsim", "Database file (default: the user's data directory)."),
                                       QStringLiteral("PATH"));
-    const QCommandLineOption langOption(QStringLiteral("lang"), QStringLiteral("User interface language (en, de, es)."),
+    const QCommandLineOption langOption(QStringLiteral("lang"), QCoreApplication::translate("microsim", "User interface language (en, de, es)."),
                                         QStringLiteral("LANG"));
     const QCommandLineOption sceneOption(QStringLiteral("scene"),
-                                         QStringLiteral("Login-free viewing mode: show this scene (no database, no dialog)."),
+                                         QCoreApplication::translate("microsim", "Login-free viewing mode: show this scene (no database, no dialog)."),
                                          QStringLiteral("NAME"));
-    const QCommandLineOption autopilotOption(QStringLiteral("autopilot"), QStringLiteral("Drive the instruments by this autopilot."),
+    const QCommandLineOption autopilotOption(QStringLiteral("autopilot"), QCoreApplication::translate("microsim", "Drive the instruments by this autopilot."),
                                              QStringLiteral("NAME"));
     const QCommandLineOption stereoOption(QStringLiteral("stereo"),
-                                          QStringLiteral("mono, side-by-side, cross-eyed, anaglyph or quad-buffer."),
+                                          QCoreApplication::translate("microsim", "mono, side-by-side, cross-eyed, anaglyph or quad-buffer."),
                                           QStringLiteral("MODE"), QStringLiteral("mono"));
-    const QCommandLineOption sizeOption(QStringLiteral("size"), QStringLiteral("Viewport size in pixels (default 1280x720)."),
+    const QCommandLineOption sizeOption(QStringLiteral("size"), QCoreApplication::translate("microsim", "Viewport size in pixels (default 1280x720)."),
                                         QStringLiteral("WxH"), QStringLiteral("1280x720"));
-    const QCommandLineOption screenshotOption(QStringLiteral("screenshot"), QStringLiteral("Save the last frame as PNG."),
+    const QCommandLineOption screenshotOption(QStringLiteral("screenshot"), QCoreApplication::translate("microsim", "Save the last frame as PNG."),
                                               QStringLiteral("FILE"));
-    const QCommandLineOption framesOption(QStringLiteral("frames"), QStringLiteral("Frames to render before the screenshot/report."),
+    const QCommandLineOption framesOption(QStringLiteral("frames"), QCoreApplication::translate("microsim", "Frames to render before the screenshot/report."),
                                           QStringLiteral("N"), QStringLiteral("120"));
     const QCommandLineOption fpsOption(QStringLiteral("fps-report"),
-                                       QStringLiteral("Print only a JSON document {fps_mean, fps_p5, frames} on stdout."));
+                                       QCoreApplication::translate("microsim", "Print only a JSON document {fps_mean, fps_p5, frames} on stdout."));
     const QCommandLineOption animateOption(QStringLiteral("animate"),
-                                           QStringLiteral("Measurement load: ripple the vessels and move the instruments every frame (no physics)."));
-    const QCommandLineOption eyeOption(QStringLiteral("eye-separation"), QStringLiteral("Stereo base in mm (default 24)."),
+                                           QCoreApplication::translate("microsim", "Measurement load: ripple the vessels and move the instruments every frame (no physics)."));
+    const QCommandLineOption eyeOption(QStringLiteral("eye-separation"), QCoreApplication::translate("microsim", "Stereo base in mm (default 24)."),
                                        QStringLiteral("MM"));
-    const QCommandLineOption convOption(QStringLiteral("convergence"), QStringLiteral("Convergence distance in mm (default 200)."),
+    const QCommandLineOption convOption(QStringLiteral("convergence"), QCoreApplication::translate("microsim", "Convergence distance in mm (default 200)."),
                                         QStringLiteral("MM"));
     for (const auto* opt : {&dbOption, &langOption, &sceneOption, &autopilotOption, &stereoOption, &sizeOption,
                             &screenshotOption, &framesOption, &fpsOption, &animateOption, &eyeOption, &convOption})
         parser.addOption(*opt);
     parser.process(app);
-    ui::installTranslations(app, parser.value(langOption));
     db::installLogFile();
 
     if (parser.isSet(sceneOption)) {

@@ -78,6 +78,61 @@
     </message>
 </context>
 <context>
+    <name>microsim</name>
+    <message>
+        <source>MicroSim microvascular anastomosis simulator</source>
+        <translation>MicroSim – Simulator für mikrovaskuläre Anastomosen</translation>
+    </message>
+    <message>
+        <source>Database file (default: the user's data directory).</source>
+        <translation>Datenbankdatei (Standard: das Datenverzeichnis des Benutzers).</translation>
+    </message>
+    <message>
+        <source>User interface language (en, de, es).</source>
+        <translation>Sprache der Benutzeroberfläche (en, de, es).</translation>
+    </message>
+    <message>
+        <source>Login-free viewing mode: show this scene (no database, no dialog).</source>
+        <translation>Ansichtsmodus ohne Anmeldung: diese Szene zeigen (keine Datenbank, kein Dialog).</translation>
+    </message>
+    <message>
+        <source>Drive the instruments by this autopilot.</source>
+        <translation>Die Instrumente von diesem Autopiloten führen lassen.</translation>
+    </message>
+    <message>
+        <source>mono, side-by-side, cross-eyed, anaglyph or quad-buffer.</source>
+        <translation>mono, side-by-side, cross-eyed, anaglyph oder quad-buffer.</translation>
+    </message>
+    <message>
+        <source>Viewport size in pixels (default 1280x720).</source>
+        <translation>Größe der Ansicht in Pixeln (Standard 1280x720).</translation>
+    </message>
+    <message>
+        <source>Save the last frame as PNG.</source>
+        <translation>Das letzte Bild als PNG speichern.</translation>
+    </message>
+    <message>
+        <source>Frames to render before the screenshot/report.</source>
+        <translation>Zu zeichnende Bilder vor dem Bildschirmfoto bzw. Bericht.</translation>
+    </message>
+    <message>
+        <source>Print only a JSON document {fps_mean, fps_p5, frames} on stdout.</source>
+        <translation>Nur ein JSON-Dokument {fps_mean, fps_p5, frames} auf stdout ausgeben.</translation>
+    </message>
+    <message>
+        <source>Measurement load: ripple the vessels and move the instruments every frame (no physics).</source>
+        <translation>Messlast: die Gefäße wellen und die Instrumente in jedem Bild bewegen (ohne Physik).</translation>
+    </message>
+    <message>
+        <source>Stereo base in mm (default 24).</source>
+        <translation>Stereobasis in mm (Standard 24).</translation>
+    </message>
+    <message>
+        <source>Convergence distance in mm (default 200).</source>
+        <translation>Konvergenzabstand in mm (Standard 200).</translation>
+    </message>
+</context>
+<context>
     <name>ui::AccountsDialog</name>
     <message>
         <source>Trainee</source>

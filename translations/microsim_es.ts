@@ -78,6 +78,61 @@
     </message>
 </context>
 <context>
+    <name>microsim</name>
+    <message>
+        <source>MicroSim microvascular anastomosis simulator</source>
+        <translation>MicroSim – simulador de anastomosis microvascular</translation>
+    </message>
+    <message>
+        <source>Database file (default: the user's data directory).</source>
+        <translation>Archivo de base de datos (por defecto: el directorio de datos del usuario).</translation>
+    </message>
+    <message>
+        <source>User interface language (en, de, es).</source>
+        <translation>Idioma de la interfaz (en, de, es).</translation>
+    </message>
+    <message>
+        <source>Login-free viewing mode: show this scene (no database, no dialog).</source>
+        <translation>Modo de visualización sin inicio de sesión: mostrar esta escena (sin base de datos ni diálogos).</translation>
+    </message>
+    <message>
+        <source>Drive the instruments by this autopilot.</source>
+        <translation>Mover los instrumentos con este piloto automático.</translation>
+    </message>
+    <message>
+        <source>mono, side-by-side, cross-eyed, anaglyph or quad-buffer.</source>
+        <translation>mono, side-by-side, cross-eyed, anaglyph o quad-buffer.</translation>
+    </message>
+    <message>
+        <source>Viewport size in pixels (default 1280x720).</source>
+        <translation>Tamaño de la vista en píxeles (por defecto 1280x720).</translation>
+    </message>
+    <message>
+        <source>Save the last frame as PNG.</source>
+        <translation>Guardar el último fotograma como PNG.</translation>
+    </message>
+    <message>
+        <source>Frames to render before the screenshot/report.</source>
+        <translation>Fotogramas a dibujar antes de la captura o el informe.</translation>
+    </message>
+    <message>
+        <source>Print only a JSON document {fps_mean, fps_p5, frames} on stdout.</source>
+        <translation>Imprimir solo un documento JSON {fps_mean, fps_p5, frames} en stdout.</translation>
+    </message>
+    <message>
+        <source>Measurement load: ripple the vessels and move the instruments every frame (no physics).</source>
+        <translation>Carga de medición: ondular los vasos y mover los instrumentos en cada fotograma (sin física).</translation>
+    </message>
+    <message>
+        <source>Stereo base in mm (default 24).</source>
+        <translation>Base estéreo en mm (por defecto 24).</translation>
+    </message>
+    <message>
+        <source>Convergence distance in mm (default 200).</source>
+        <translation>Distancia de convergencia en mm (por defecto 200).</translation>
+    </message>
+</context>
+<context>
     <name>ui::AccountsDialog</name>
     <message>
         <source>Trainee</source>

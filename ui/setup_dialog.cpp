@@ -12,10 +12,6 @@
 
 namespace ui {
 
-namespace {
-constexpr int kMinPasswordLength = 10;
-}
-
 SetupDialog::SetupDialog(db::AccountRepository& accounts, QWidget* parent) : QDialog(parent), accounts_(accounts)
 {
     setObjectName(QStringLiteral("setupDialog"));
@@ -65,8 +61,8 @@ void SetupDialog::create()
         message_->setText(tr("Enter a user name."));
         return;
     }
-    if (password_->text().size() < kMinPasswordLength) {
-        message_->setText(tr("The password needs at least %n characters.", nullptr, kMinPasswordLength));
+    if (password_->text().size() < db::kMinPasswordLength) {
+        message_->setText(tr("The password needs at least %n characters.", nullptr, db::kMinPasswordLength));
         return;
     }
     if (password_->text() != confirm_->text()) {
