@@ -67,10 +67,17 @@ RunOutcome runSimulation(const RunTarget& target, const simcore::SimulationOptio
                                                                 {"content_hash", QString::fromLatin1(target.lesson->contentHash)}});
     if (target.jitterSeed) {
         QJsonArray vessels;
-        for (const simcore::VesselJitter& j : target.jitter)
-            vessels.append(QJsonObject{{"object", QString::fromStdString(j.vessel)},
-                                       {"shift_mm", QJsonObject{{"x", j.shift_mm.x()}, {"y", j.shift_mm.y()}, {"z", j.shift_mm.z()}}},
-                                       {"turn_deg", j.turn_deg}});
+        auto vec = [](const simcore::Vec3& v) { return QJsonObject{{"x", v.x()}, {"y", v.y()}, {"z", v.z()}}; };
+        for (const simcore::VesselJitter& j : target.jitter) {
+            QJsonObject o{{"object", QString::fromStdString(j.vessel)}, {"shift_mm", vec(j.shift_mm)}, {"turn_deg", j.turn_deg}};
+            // Where the end now lies, so a script can check a placement without redoing the jitter.
+            if (const simcore::VesselObjectDef* v = simcore::findVessel(target.scene.def, j.vessel)) {
+                const simcore::Vec3 axis = v->vessel.axis.normalized();
+                o.insert(QStringLiteral("axis"), vec(axis));
+                o.insert(QStringLiteral("cut_end_mm"), vec(v->vessel.origin + axis * v->vessel.length_mm));
+            }
+            vessels.append(o);
+        }
         // A string: a 64-bit seed does not survive a JSON number (a double).
         out.report.insert(QStringLiteral("jitter"), QJsonObject{{"seed", QString::number(*target.jitterSeed)}, {"vessels", vessels}});
     }

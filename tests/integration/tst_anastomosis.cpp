@@ -1,0 +1,214 @@
+// The anastomosis exercise through `microsim-cli run`, as a supervisor's
+// scripts use it: the expert's stitches and the novices' one error each, every
+// stitch metric checked against values computed here from the events and the
+// scene file, independently of StitchLog.
+#include "cli_runner.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <array>
+#include <cmath>
+#include <numbers>
+
+namespace {
+
+using V3 = std::array<double, 3>;
+
+V3 vec(const QJsonValue& v)
+{
+    if (v.isArray()) {
+        const QJsonArray a = v.toArray();
+        return {a[0].toDouble(), a[1].toDouble(), a[2].toDouble()};
+    }
+    const QJsonObject o = v.toObject();
+    return {o.value("x").toDouble(), o.value("y").toDouble(), o.value("z").toDouble()};
+}
+double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+V3 scaled(const V3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
+V3 add(const V3& a, const V3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+V3 unit(const V3& a) { return scaled(a, 1.0 / std::sqrt(dot(a, a))); }
+
+struct End {
+    V3 cut, axis;
+};
+
+// The vessel ends as the scene file places them, or as the run's jitter moved them.
+QHash<QString, End> endsOf(const QJsonObject& run, const QString& sceneFile)
+{
+    QHash<QString, End> ends;
+    QFile f(sceneFile);
+    if (!f.open(QIODevice::ReadOnly)) qFatal("cannot read %s", qPrintable(sceneFile));
+    for (const QJsonValue& v : QJsonDocument::fromJson(f.readAll()).object().value("objects").toArray()) {
+        const QJsonObject o = v.toObject();
+        if (o.value("type").toString() != "vessel") continue;
+        const V3 axis = unit(vec(o.value("axis")));
+        ends.insert(o.value("name").toString(), {add(vec(o.value("origin_mm")), scaled(axis, o.value("length_mm").toDouble())), axis});
+    }
+    for (const QJsonValue& v : run.value("jitter").toObject().value("vessels").toArray()) {
+        const QJsonObject o = v.toObject();
+        ends[o.value("object").toString()] = {vec(o.value("cut_end_mm")), vec(o.value("axis"))};
+    }
+    return ends;
+}
+
+double angleError(const QJsonObject& e)
+{
+    const double c = std::min(1.0, std::abs(dot(unit(vec(e.value("direction"))), unit(vec(e.value("normal"))))));
+    return std::acos(c) * 180.0 / std::numbers::pi;
+}
+
+// A stitch, found from the raw crossings: into the first vessel's outer face,
+// out of the second vessel's outer face.
+struct Found {
+    double bite = 0, secondBite = 0, entryError = 0, exitError = 0;
+};
+
+std::vector<Found> stitchesFromEvents(const QJsonObject& run, const QHash<QString, End>& ends, int* backWalls)
+{
+    std::vector<Found> out;
+    *backWalls = 0;
+    QString firstVessel;
+    Found cur;
+    bool open = false, intoLumenOfFirst = false;
+    for (const QJsonValue& v : run.value("events").toArray()) {
+        const QJsonObject e = v.toObject();
+        const QString type = e.value("type").toString(), vessel = e.value("object").toString(), face = e.value("face").toString();
+        if (!ends.contains(vessel)) continue;
+        const End& end = ends[vessel];
+        const V3 p = vec(e.value("point_mm"));
+        if (type == "needle_entry" && face == "outer" && !open) {
+            open = true;
+            intoLumenOfFirst = false;
+            firstVessel = vessel;
+            cur = Found{};
+            cur.bite = dot(sub(end.cut, p), end.axis);
+            cur.entryError = angleError(e);
+        } else if (open && type == "needle_exit" && face == "lumen" && vessel == firstVessel) {
+            intoLumenOfFirst = true;
+        } else if (open && type == "needle_exit" && face == "outer" && vessel == firstVessel && intoLumenOfFirst) {
+            ++*backWalls;  // out through the first vessel's other wall
+            intoLumenOfFirst = false;
+        } else if (open && type == "needle_entry" && face == "lumen" && vessel != firstVessel) {
+            cur.secondBite = dot(sub(end.cut, p), end.axis);
+        } else if (open && type == "needle_exit" && face == "outer" && vessel != firstVessel) {
+            cur.exitError = angleError(e);
+            out.push_back(cur);
+            open = false;
+        }
+    }
+    return out;
+}
+
+std::vector<double> numbers(const QJsonObject& metrics, const char* key)
+{
+    std::vector<double> v;
+    for (const QJsonValue& x : metrics.value(key).toArray()) v.push_back(x.toDouble());
+    return v;
+}
+
+const QString kScene = QStringLiteral(MICROSIM_SOURCE_DIR "/curriculum/scenes/end-to-end-1mm.json");
+
+QJsonObject runPilot(const QString& pilot, const QStringList& extra = {})
+{
+    const CliResult r = runProgram(QStringLiteral("microsim-cli"),
+                                   QStringList{"run", "--scene", "end-to-end-1mm", "--autopilot", pilot, "--json"} + extra, {},
+                                   QProcessEnvironment::systemEnvironment(), 1200000);
+    if (r.exitCode != 0) qWarning() << pilot << "exit" << r.exitCode << r.err.left(2000);
+    return parseJson(r);
+}
+
+// Checks the run's stitch metrics against the stitches found from its events.
+void checkAgainstEvents(const QJsonObject& run)
+{
+    const QJsonObject m = run.value("metrics").toObject();
+    int backWalls = 0;
+    const std::vector<Found> found = stitchesFromEvents(run, endsOf(run, kScene), &backWalls);
+    QCOMPARE(m.value("stitches").toInt(), int(found.size()));
+    QCOMPARE(m.value("back_wall_catches").toInt(), backWalls);
+    const auto bite = numbers(m, "bite_mm"), bite2 = numbers(m, "bite_second_mm");
+    const auto entry = numbers(m, "entry_angle_error_deg"), exit = numbers(m, "exit_angle_error_deg");
+    QCOMPARE(bite.size(), found.size());
+    for (std::size_t k = 0; k < found.size(); ++k) {
+        QVERIFY2(std::abs(bite[k] - found[k].bite) < 0.01, qPrintable(QString("stitch %1: bite %2, from events %3").arg(k).arg(bite[k]).arg(found[k].bite)));
+        QVERIFY2(std::abs(bite2[k] - found[k].secondBite) < 0.01, qPrintable(QString("stitch %1: second bite %2, from events %3").arg(k).arg(bite2[k]).arg(found[k].secondBite)));
+        QVERIFY2(std::abs(entry[k] - found[k].entryError) < 1.0, qPrintable(QString("stitch %1: entry %2, from events %3").arg(k).arg(entry[k]).arg(found[k].entryError)));
+        QVERIFY2(std::abs(exit[k] - found[k].exitError) < 1.0, qPrintable(QString("stitch %1: exit %2, from events %3").arg(k).arg(exit[k]).arg(found[k].exitError)));
+    }
+}
+
+}  // namespace
+
+class TstAnastomosis : public QObject {
+    Q_OBJECT
+private slots:
+    void expertStitchesPerpendicularAtTheBite_data();
+    void expertStitchesPerpendicularAtTheBite();
+    void eachNoviceIsFlaggedByItsMetric_data();
+    void eachNoviceIsFlaggedByItsMetric();
+};
+
+void TstAnastomosis::expertStitchesPerpendicularAtTheBite_data()
+{
+    QTest::addColumn<QStringList>("extra");
+    QTest::newRow("nominal") << QStringList{};
+    // CI runs two jittered placements; MICROSIM_LONG_TESTS=1 runs the ten.
+    const int seeds = qEnvironmentVariableIsSet("MICROSIM_LONG_TESTS") ? 10 : 2;
+    for (int s = 1; s <= seeds; ++s) QTest::newRow(qPrintable(QString("jitter %1").arg(s))) << QStringList{"--jitter", QString::number(s)};
+}
+
+void TstAnastomosis::expertStitchesPerpendicularAtTheBite()
+{
+    QFETCH(QStringList, extra);
+    const QJsonObject run = runPilot(QStringLiteral("expert"), extra);
+    const QJsonObject m = run.value("metrics").toObject();
+    QVERIFY2(m.value("stitches").toInt() >= 3, qPrintable(QString("%1 stitches").arg(m.value("stitches").toInt())));
+    for (double e : numbers(m, "entry_angle_error_deg")) QVERIFY2(e < 10.0, qPrintable(QString("entry %1 deg").arg(e)));
+    // Bites of 2-3 wall thicknesses (0.25-0.375 mm) on both sides.
+    for (const char* key : {"bite_mm", "bite_second_mm"})
+        for (double b : numbers(m, key)) QVERIFY2(b > 0.2 && b < 0.42, qPrintable(QString("%1 %2 mm").arg(key).arg(b)));
+    QCOMPARE(m.value("back_wall_catches").toInt(), 0);
+    QCOMPARE(m.value("thread_breaks").toInt(), 0);
+    QCOMPARE(m.value("needle_drops").toInt(), 0);
+    QVERIFY(run.value("valid").toBool());
+    checkAgainstEvents(run);
+}
+
+void TstAnastomosis::eachNoviceIsFlaggedByItsMetric_data()
+{
+    QTest::addColumn<QString>("pilot");
+    QTest::newRow("oblique") << "novice-oblique";
+    QTest::newRow("big bite") << "novice-big-bite";
+    QTest::newRow("back wall") << "novice-back-wall";
+}
+
+void TstAnastomosis::eachNoviceIsFlaggedByItsMetric()
+{
+    QFETCH(QString, pilot);
+    const QJsonObject run = runPilot(pilot);
+    const QJsonObject m = run.value("metrics").toObject();
+    // The never-events, and the expert's bite (2.5 wall thicknesses of 0.125 mm).
+    const bool oblique = [&] {
+        for (double e : numbers(m, "entry_angle_error_deg")) if (e > 20.0) return true;
+        for (double e : numbers(m, "needle_entry_angle_error_deg")) if (e > 20.0) return true;
+        return false;
+    }();
+    const bool bigBite = [&] {
+        for (double b : numbers(m, "bite_mm")) if (b > 1.5 * 0.3125) return true;
+        return false;
+    }();
+    const bool backWall = m.value("back_wall_catches").toInt() > 0;
+    const bool broke = m.value("thread_breaks").toInt() > 0;
+    QCOMPARE(oblique, pilot == "novice-oblique");
+    QCOMPARE(bigBite, pilot == "novice-big-bite");
+    QCOMPARE(backWall, pilot == "novice-back-wall");
+    QVERIFY(!broke);
+    QCOMPARE(m.value("needle_drops").toInt(), 0);
+    checkAgainstEvents(run);
+}
+
+QTEST_GUILESS_MAIN(TstAnastomosis)
+#include "tst_anastomosis.moc"
