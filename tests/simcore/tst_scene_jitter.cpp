@@ -66,6 +66,8 @@ void TstSceneJitter::withinBoundsAndUsesThem()
             const double shift = (cutOf(d) - cutOf(n)).norm();
             const double turn = std::acos(std::clamp(d.axis.normalized().dot(n.axis.normalized()), -1.0, 1.0)) * 180 / std::numbers::pi;
             QVERIFY2(shift <= 0.2 + 1e-12, qPrintable(QString::number(shift)));
+            // Never more than 0.05 mm out of the cut, into the gap.
+            QVERIFY((cutOf(d) - cutOf(n)).dot(n.axis.normalized()) <= 0.05 + 1e-12);
             QVERIFY2(turn <= 5.0 + 1e-9, qPrintable(QString::number(turn)));
             QVERIFY(std::abs(shift - j[v].shift_mm.norm()) < 1e-12);
             QVERIFY(std::abs(turn - j[v].turn_deg) < 1e-6);

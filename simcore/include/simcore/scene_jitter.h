@@ -15,6 +15,10 @@ namespace simcore {
 struct JitterDef {
     double maxShift_mm = 0.2;  // the cut end's centre moves at most this far, mm
     double maxTurn_deg = 5.0;  // the axis turns at most this much, degrees
+    // Along its own axis, out of the cut (into the anastomosis gap), an end moves
+    // at most this far, so the two ends of a 0.2 mm gap never run into each
+    // other (two ends 0.05 mm in, each rim tilted 5 deg: 0.19 mm), mm.
+    double maxIntoGap_mm = 0.05;
 };
 
 struct VesselJitter {

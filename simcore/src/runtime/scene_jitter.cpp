@@ -41,6 +41,9 @@ std::vector<VesselJitter> jitterScene(SceneDef& scene, std::uint64_t seed, const
         do u = Vec3(rng.symmetric(), rng.symmetric(), rng.symmetric());
         while (u.squaredNorm() > 1.0);
         j.shift_mm = def.maxShift_mm * u;
+        // Reflected back across the limit plane: stays in the ball, keeps the spread.
+        const double into = j.shift_mm.dot(axis);
+        if (into > def.maxIntoGap_mm) j.shift_mm -= 2.0 * (into - def.maxIntoGap_mm) * axis;
         // A direction perpendicular to the axis, uniform around it.
         const Vec3 helper = std::abs(axis.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitX();
         const Vec3 e1 = axis.cross(helper).normalized(), e2 = axis.cross(e1);
