@@ -1,7 +1,9 @@
-// `microsim-cli bench runtime [--json] [--seconds S] [--cost-us A,B,C]`:
+// `microsim-cli bench runtime [--json] [--seconds S] [--cost-us A,B,C] [--scene-seconds S]`:
 // tracker-sample-to-published-snapshot latency, steps per second in lockstep
-// vs threaded with stand-in stages of a given cost, snapshot publish cost.
+// vs threaded with stand-in stages of a given cost, snapshot publish cost, and
+// steps per second of the shipped scenes' real stages.
 #include "bench_registry.h"
+#include "bench_runtime_scenes.h"
 
 #include <simcore/runtime/double_buffered.h>
 #include <simcore/runtime/simulation_loop.h>
@@ -288,7 +290,11 @@ int run(const microsim::bench::BenchArgs& a)
     const Latency latT = latency(StageMode::Threaded, ipu, cost, seconds, 1);
     const Latency lat16 = latency(StageMode::Lockstep, ipu, cost, seconds, 16);
     const PublishCost pc = publishCost();
-    const bool identical = lock.hash == thr.hash && lockFree.hash == thrFree.hash;
+    bool identical = lock.hash == thr.hash && lockFree.hash == thrFree.hash;
+    double sceneSeconds = 3.0;
+    for (int i = 0; i + 1 < a.args.size(); ++i)
+        if (a.args[i] == QLatin1String("--scene-seconds")) sceneSeconds = std::max(0.1, a.args[i + 1].toDouble());
+    const QJsonArray scenes = microsim::bench::runtime::sceneThroughput(sceneSeconds, &identical);
 
     auto latObj = [](const Latency& l) {
         return QJsonObject{{QStringLiteral("median_us"), percentile(l.us, 0.5)},
@@ -318,6 +324,7 @@ int run(const microsim::bench::BenchArgs& a)
          QJsonObject{{QStringLiteral("nodes"), 6200},
                      {QStringLiteral("copy_and_publish_median_us"), pc.fillAndPublishUs},
                      {QStringLiteral("publish_only_median_us"), pc.publishOnlyUs}}},
+        {QStringLiteral("scenes"), scenes},
     };
     QTextStream out(stdout);
     if (a.json) {
@@ -333,6 +340,15 @@ int run(const microsim::bench::BenchArgs& a)
                    .arg(percentile(lat16.us, 0.5), 0, 'f', 0).arg(percentile(lat16.us, 0.99), 0, 'f', 0);
         out << QStringLiteral("snapshot publish (6200 nodes) copy+publish %1 us, publish only %2 us\n")
                    .arg(pc.fillAndPublishUs, 0, 'f', 2).arg(pc.publishOnlyUs, 0, 'f', 3);
+        for (const QJsonValue& v : scenes) {
+            const QJsonObject r = v.toObject();
+            out << QStringLiteral("%1 + %2: steps/s lockstep %3, threaded %4 (ratio %5, real-time factor %6)\n")
+                       .arg(r[QStringLiteral("scene")].toString(), r[QStringLiteral("autopilot")].toString())
+                       .arg(r[QStringLiteral("lockstep_steps_per_s")].toDouble(), 0, 'f', 0)
+                       .arg(r[QStringLiteral("threaded_steps_per_s")].toDouble(), 0, 'f', 0)
+                       .arg(r[QStringLiteral("threaded_over_lockstep")].toDouble(), 0, 'f', 2)
+                       .arg(r[QStringLiteral("real_time_factor_threaded")].toDouble(), 0, 'f', 2);
+        }
         out << "lockstep and threaded identical: " << (identical ? "yes" : "NO") << "\n";
     }
     return identical ? 0 : 1;
