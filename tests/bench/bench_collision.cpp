@@ -1,4 +1,4 @@
-// `microsim-cli bench collision [--json] [--steps N] [--brute-every N] [--variant 3k|10k|all]
+// `microsim-cli bench collision [--json] [--steps N] [--brute-every N] [--variant 3k|10k|scene|scene-10k|all]
 //  [--engines fcl-aabb,fcl-obbrss,brute-force] [--vessel-margin MM]` (microsim always runs)
 //
 // Per step of a deforming two-vessel scene: refit time, each query's time and the
@@ -8,6 +8,7 @@
 // may differ only by contacts within kBand of the reach, which its GJK tolerance
 // cannot decide); a mismatch makes the benchmark exit with 1.
 #include "bench_collision_engine.h"
+#include "bench_collision_recorded.h"
 #include "bench_registry.h"
 
 #include <QFile>
@@ -61,12 +62,12 @@ struct VariantResult {
     double movedA = 0, movedB = 0;  // mean vessel nodes moved per step
 };
 
-VariantResult runVariant(const QString& name, const SceneSize& size, int steps, int bruteEvery, const QStringList& engines,
+VariantResult runVariant(const QString& name, Scene& scene, int steps, int bruteEvery, const QStringList& engines,
                          QTextStream& err)
 {
     VariantResult out;
     out.name = name;
-    Scene scene(size);
+    const SceneSize& size = scene.size;
     out.vesselNodes = static_cast<int>(scene.restA.size());
     out.vesselTriangles = static_cast<int>(scene.vesselTriangles.size());
     out.threadSegments = size.threadSegments;
@@ -149,21 +150,36 @@ int run(const BenchArgs& args)
         else if (a == QLatin1String("--engines") && hasValue) engines = args.args[++i].split(QLatin1Char(','));
         else if (a == QLatin1String("--vessel-margin") && hasValue) setMicrosimVesselMargin(args.args[++i].toDouble());
         else {
-            err << "usage: microsim-cli bench collision [--json] [--steps N] [--brute-every N] [--variant 3k|10k|all] [--engines fcl-aabb,fcl-obbrss,brute-force] [--vessel-margin MM]\n";
+            err << "usage: microsim-cli bench collision [--json] [--steps N] [--brute-every N] [--variant 3k|10k|scene|scene-10k|all] [--engines fcl-aabb,fcl-obbrss,brute-force] [--vessel-margin MM]\n";
             return 2;
         }
     }
-    if (steps < 1 || bruteEvery < 1 || !(variant == QLatin1String("3k") || variant == QLatin1String("10k") || variant == QLatin1String("all"))) {
-        err << "bench collision: --steps and --brute-every must be >= 1, --variant 3k, 10k or all\n";
+    const QStringList variants{"3k", "10k", "scene", "scene-10k", "all"};
+    if (steps < 1 || bruteEvery < 1 || !variants.contains(variant)) {
+        err << "bench collision: --steps and --brute-every must be >= 1, --variant 3k, 10k, scene, scene-10k or all\n";
         return 2;
     }
 
     std::vector<VariantResult> results;
-    if (variant != QLatin1String("10k")) results.push_back(runVariant(QStringLiteral("3k"), SceneSize{}, steps, bruteEvery, engines, err));
-    if (variant != QLatin1String("3k")) {
+    const bool all = variant == QLatin1String("all");
+    if (all || variant == QLatin1String("3k")) {
+        Scene s(SceneSize{});
+        results.push_back(runVariant(QStringLiteral("3k"), s, steps, bruteEvery, engines, err));
+    }
+    if (all || variant == QLatin1String("10k")) {
         SceneSize big;
         big.vesselNodes = 10000;
-        results.push_back(runVariant(QStringLiteral("10k"), big, steps, bruteEvery, engines, err));
+        Scene s(big);
+        results.push_back(runVariant(QStringLiteral("10k"), s, steps, bruteEvery, engines, err));
+    }
+    // The shipped scene's stages themselves, the forceps taking and lifting vessel
+    // a's wall (grasp-lift closes its jaws at 2.9 s): the motion the stage really sees.
+    for (const auto& [name, nodes] : {std::pair{QStringLiteral("scene"), 0}, std::pair{QStringLiteral("scene-10k"), 10000}}) {
+        if (!(variant == name || (all && nodes == 0))) continue;
+        const RecordedRun run = recordRun(QStringLiteral("end-to-end-1mm"), QStringLiteral("grasp-lift"), 2.8, steps + 1, nodes);
+        err << "bench collision: " << run.description << "\n";
+        Scene s(run.frames, run.triangles);
+        results.push_back(runVariant(name, s, std::min<int>(steps, int(run.frames.size()) - 1), bruteEvery, engines, err));
     }
     int mismatches = 0;
     for (const auto& v : results) mismatches += v.mismatches;

@@ -80,6 +80,33 @@ Vec3 Scene::pathPoint(double s) const
     return pathX[j - 1] + f * (pathX[j] - pathX[j - 1]);
 }
 
+void Scene::buildForceps()
+{
+    for (const auto& part : simcore::toolParts(simcore::defaultForcepsDef(), 0.0)) {
+        const int base = static_cast<int>(forcepsRest.size());
+        forcepsRest.insert(forcepsRest.end(), part.vertices.begin(), part.vertices.end());
+        for (const auto& t : part.triangles) forcepsTriangles.push_back({base + t[0], base + t[1], base + t[2]});
+    }
+}
+
+Scene::Scene(const std::vector<RecordedFrame>& frames, const std::vector<Tri>& triangles) : frames_(&frames)
+{
+    const RecordedFrame& f = frames.front();
+    size.vesselNodes = static_cast<int>(f.a.size());
+    size.threadSegments = static_cast<int>(f.thread.size()) - 1;
+    size.needleSegments = static_cast<int>(f.needle.size()) - 1;
+    vesselTriangles = triangles;
+    restA = f.a;
+    restB = f.b;
+    buildForceps();
+    advance(0);
+    prevA = posA;
+    prevB = posB;
+    prevNeedle = needle;
+    movedA.clear();
+    movedB.clear();
+}
+
 Scene::Scene(const SceneSize& s) : size(s)
 {
     simcore::VesselDef d = simcore::vesselPreset(s.vesselNodes);
@@ -95,11 +122,7 @@ Scene::Scene(const SceneSize& s) : size(s)
     posA = prevA = restA;
     posB = prevB = restB;
 
-    for (const auto& part : simcore::toolParts(simcore::defaultForcepsDef(), 0.0)) {
-        const int base = static_cast<int>(forcepsRest.size());
-        forcepsRest.insert(forcepsRest.end(), part.vertices.begin(), part.vertices.end());
-        for (const auto& t : part.triangles) forcepsTriangles.push_back({base + t[0], base + t[1], base + t[2]});
-    }
+    buildForceps();
 
     // The stitch: from the needle side down through vessel a's top wall 0.2 mm from
     // its cut end, across the gap in the lumen, up through vessel b's top wall, over
@@ -132,6 +155,29 @@ void Scene::advance(int k)
     prevA.swap(posA);
     prevB.swap(posB);
     prevNeedle.swap(needle);
+    if (frames_) {
+        const RecordedFrame& f = (*frames_)[std::min<std::size_t>(std::size_t(k), frames_->size() - 1)];
+        auto take = [](const std::vector<Vec3>& src, std::vector<Vec3>& pos, const std::vector<Vec3>& prev,
+                       std::vector<std::int32_t>& moved) {
+            pos = src;
+            moved.clear();
+            for (std::size_t i = 0; i < pos.size(); ++i)
+                if (prev.size() == pos.size() && pos[i] != prev[i]) moved.push_back(static_cast<std::int32_t>(i));
+        };
+        take(f.a, posA, prevA, movedA);
+        take(f.b, posB, prevB, movedB);
+        thread = f.thread;
+        needle = f.needle;
+        // Both hands as forceps: the benchmark's engines share one tool mesh.
+        const simcore::ToolDef def = simcore::defaultForcepsDef();
+        for (int h = 0; h < 2; ++h) {
+            forceps[h].clear();
+            for (const auto& part : simcore::toolParts(def, f.jaw[h]))
+                for (const Vec3& v : part.vertices) forceps[h].push_back(simcore::toSceneFrame(f.pose[h], v));
+            tip[h] = f.pose[h].position_mm;
+        }
+        return;
+    }
 
     // Vessels: compact-support fields, so that only the region a quasi-static
     // solver would move changes.

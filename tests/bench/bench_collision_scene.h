@@ -12,6 +12,7 @@
 // nodes that really moved (compact-support deformation fields, as a relaxation
 // solver with a region cut-off produces), so partial refits are measured honestly.
 #include <simcore/math/vec.h>
+#include <simcore/tracker/tracker_sample.h>
 
 #include <array>
 #include <cstdint>
@@ -28,8 +29,20 @@ struct SceneSize {
     int needleSegments = 8;
 };
 
+// One step of a real simulation run (bench_collision_recorded.h): the shapes
+// and poses the collision stage would see.
+struct RecordedFrame {
+    std::vector<Vec3> a, b;            // vessel nodes, mm
+    std::vector<Vec3> needle, thread;  // needle polygon tip first, thread nodes from the swage, mm
+    std::array<simcore::Pose, 2> pose; // instrument tool frames
+    std::array<double, 2> jaw{1.0, 1.0};
+};
+
 struct Scene {
     explicit Scene(const SceneSize& size);
+    // A recorded run instead of the synthetic motion: advance(k) shows frame k.
+    // Both vessels must share one mesh layout (the shipped scenes' do).
+    Scene(const std::vector<RecordedFrame>& frames, const std::vector<Tri>& triangles);
     // Moves everything to step k's shapes (k = 0 is the first step); keeps the
     // previous step's vessel and needle positions for the swept queries, and lists
     // the vessel nodes whose positions changed.
@@ -55,6 +68,10 @@ struct Scene {
     std::vector<double> pathS;
     std::vector<Vec3> pathX;
     Vec3 pathPoint(double s) const;
+
+private:
+    void buildForceps();
+    const std::vector<RecordedFrame>* frames_ = nullptr;
 };
 
 }  // namespace microsim::bench::collision
