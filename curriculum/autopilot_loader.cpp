@@ -4,6 +4,7 @@
 #include "shipped_data.h"
 
 #include <simcore/runtime/grasp_lift_autopilot.h>
+#include <simcore/runtime/stitch_autopilot.h>
 #include <simcore/definition_error.h>
 
 #include <QCryptographicHash>
@@ -41,6 +42,46 @@ std::unique_ptr<simcore::Autopilot> readGraspLift(const JsonReader& o)
     return std::make_unique<simcore::GraspLiftAutopilot>(d);
 }
 
+// The stitch autopilot (type "stitch" or "expert"); keys in the README and docs/runtime.md.
+std::unique_ptr<simcore::Autopilot> readStitch(const JsonReader& o)
+{
+    simcore::StitchDef d;
+    d.vesselA = o.string(QStringLiteral("vessel_a"), QString::fromStdString(d.vesselA)).toStdString();
+    d.vesselB = o.string(QStringLiteral("vessel_b"), QString::fromStdString(d.vesselB)).toStdString();
+    const QString driver = o.string(QStringLiteral("driver"), QStringLiteral("right"));
+    if (driver != QLatin1String("left") && driver != QLatin1String("right"))
+        o.fail(QStringLiteral("driver"), QStringLiteral("must be 'left' or 'right', got '%1'").arg(driver));
+    d.driver = driver == QLatin1String("left") ? simcore::Instrument::Left : simcore::Instrument::Right;
+    d.catcher = driver == QLatin1String("left") ? simcore::Instrument::Right : simcore::Instrument::Left;
+    if (o.has(QStringLiteral("stitches"))) {
+        d.angles_deg.clear();
+        for (const JsonReader& s : o.objects(QStringLiteral("stitches")))
+            d.angles_deg.push_back(s.number(QStringLiteral("angle_deg"), std::nullopt, -90.0, 90.0));
+    }
+    d.biteWalls = o.number(QStringLiteral("bite_walls"), d.biteWalls, 0.5, 20.0);
+    d.entryError_deg = o.number(QStringLiteral("entry_error_deg"), d.entryError_deg, -59.0, 59.0);
+    d.backWall = o.boolean(QStringLiteral("back_wall"), d.backWall);
+    d.lumenDepth_mm = o.number(QStringLiteral("lumen_depth_mm"), d.lumenDepth_mm, 0.01, 1.0);
+    d.wallClearance_mm = o.number(QStringLiteral("wall_clearance_mm"), d.wallClearance_mm, 0.01, 5.0);
+    d.approachArc_mm = o.number(QStringLiteral("approach_arc_mm"), d.approachArc_mm, 0.01, 5.0);
+    d.clearance_mm = o.number(QStringLiteral("clearance_mm"), d.clearance_mm, 0.01, 20.0);
+    d.emerge_mm = o.number(QStringLiteral("emerge_mm"), d.emerge_mm, 0.05, 4.0);
+    d.catchFromTip_mm = o.number(QStringLiteral("catch_from_tip_mm"), d.catchFromTip_mm, 0.01, 4.0);
+    d.catchReach_mm = o.number(QStringLiteral("catch_reach_mm"), d.catchReach_mm, 0.01, 3.0);
+    d.swageClearance_mm = o.number(QStringLiteral("swage_clearance_mm"), d.swageClearance_mm, 0.01, 10.0);
+    d.tail_mm = o.number(QStringLiteral("tail_mm"), d.tail_mm, 0.1, 50.0);
+    d.maxPull_mm = o.number(QStringLiteral("max_pull_mm"), d.maxPull_mm, 1.0, 200.0);
+    d.moveSpeed_mm_per_s = o.number(QStringLiteral("move_speed_mm_per_s"), d.moveSpeed_mm_per_s, 0.01, 100.0);
+    d.driveSpeed_mm_per_s = o.number(QStringLiteral("drive_speed_mm_per_s"), d.driveSpeed_mm_per_s, 0.01, 20.0);
+    d.turnSpeed_deg_per_s = o.number(QStringLiteral("turn_speed_deg_per_s"), d.turnSpeed_deg_per_s, 1.0, 2000.0);
+    d.extractSpeed_mm_per_s = o.number(QStringLiteral("extract_speed_mm_per_s"), d.extractSpeed_mm_per_s, 0.01, 50.0);
+    d.pullSpeed_mm_per_s = o.number(QStringLiteral("pull_speed_mm_per_s"), d.pullSpeed_mm_per_s, 0.01, 100.0);
+    d.jaw_s = o.number(QStringLiteral("jaw_s"), d.jaw_s, 0.01, 60.0);
+    d.readyHold_s = o.number(QStringLiteral("ready_hold_s"), d.readyHold_s, 0.01, 600.0);
+    d.sampleRate_hz = o.number(QStringLiteral("sample_rate_hz"), d.sampleRate_hz, 1.0, 2000.0);
+    return std::make_unique<simcore::StitchAutopilot>(d);
+}
+
 }  // namespace
 
 LoadedAutopilot parseAutopilot(const QString& file, const QByteArray& bytes)
@@ -54,7 +95,8 @@ LoadedAutopilot parseAutopilot(const QString& file, const QByteArray& bytes)
     const QString type = root.string(QStringLiteral("type"));
     try {
         if (type == QLatin1String("grasp_lift")) out.pilot = readGraspLift(root);
-        else root.fail(QStringLiteral("type"), QStringLiteral("unknown autopilot type '%1' (known: grasp_lift)").arg(type));
+        else if (type == QLatin1String("stitch") || type == QLatin1String("expert")) out.pilot = readStitch(root);
+        else root.fail(QStringLiteral("type"), QStringLiteral("unknown autopilot type '%1' (known: grasp_lift, stitch, expert)").arg(type));
     } catch (const simcore::DefinitionError& e) {
         throw LoadError(file, QString::fromStdString(e.field()), QString::fromUtf8(e.what()));
     }

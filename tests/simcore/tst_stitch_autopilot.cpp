@@ -1,0 +1,335 @@
+// The stitch autopilot drives the needle through real physics on two vessel ends
+// built like the end-to-end-1mm scene (shorter vessels, so the run fits a test):
+// the needle crossings it causes, read from the events, are the stitch it was
+// asked for (perpendicular entry into A's outer wall at the bite, out of A's
+// lumen, into B's lumen, out of B's outer wall at the bite, no second wall),
+// the forceps takes the needle and the thread is pulled through to a short
+// tail; the novices make exactly their error; moved and turned vessel ends are
+// still stitched at the bite.
+#include <simcore/definition_error.h>
+#include <simcore/runtime/autopilot.h>
+#include <simcore/runtime/simulation.h>
+#include <simcore/runtime/stitch_autopilot.h>
+
+#include <QtTest>
+
+#include <cmath>
+
+using namespace simcore;
+
+namespace {
+
+struct EndPlacement {
+    Vec3 shift = Vec3::Zero();  // of the cut end's centre, mm
+    double turnZ_deg = 0.0;     // axis turned about the cut end's centre, about z, deg
+    double turnY_deg = 0.0;     // and about y, deg
+};
+
+VesselDef vesselEnd(double side, const EndPlacement& j)
+{
+    VesselDef v = defaultVesselDef();
+    v.outerRadius_mm = 0.5;
+    v.wallThickness_mm = 0.125;
+    v.length_mm = 3.0;  // the scene's are 6 mm; half keeps the test short
+    v.rings = 30;
+    v.nodesPerRing = 26;
+    const Vec3 axis0(-side, 0.0, 0.0);  // clamp to cut, toward the gap
+    const Vec3 cut0(0.1 * side, 0.0, 0.0);
+    const Eigen::Matrix3d turn = (Eigen::AngleAxisd(j.turnZ_deg * M_PI / 180.0, Vec3::UnitZ())
+                                  * Eigen::AngleAxisd(j.turnY_deg * M_PI / 180.0, Vec3::UnitY())).toRotationMatrix();
+    v.axis = turn * axis0;
+    v.origin = cut0 + j.shift - v.length_mm * v.axis;
+    return v;
+}
+
+SceneDef endToEnd(const EndPlacement& a = {}, const EndPlacement& b = {})
+{
+    SceneDef s;
+    s.name = "test-end-to-end";
+    s.vessels.push_back({"vessel_a", vesselEnd(-1.0, a)});
+    s.vessels.push_back({"vessel_b", vesselEnd(+1.0, b)});
+    SutureObjectDef sd;
+    sd.suture.length_mm = 20.0;
+    sd.swage_mm = Vec3(1.2, 3.0, 1.6);
+    sd.direction = Vec3(0.0, 1.0, 0.0);
+    sd.needleSide = Vec3(-1.0, 0.0, -1.0);
+    sd.heldBy = "needle_holder_right";
+    s.suture = sd;
+    InstrumentObjectDef f;
+    f.name = "forceps_left";
+    f.hand = Instrument::Left;
+    f.tool = defaultForcepsDef();
+    f.tool.name = f.name;
+    f.restPose = {Vec3(-1.5, -2.5, 2.0), Quat(std::sqrt(0.5), 0.0, std::sqrt(0.5), 0.0)};
+    InstrumentObjectDef h;
+    h.name = "needle_holder_right";
+    h.hand = Instrument::Right;
+    h.tool = defaultNeedleHolderDef();
+    h.tool.name = h.name;
+    h.restPose = {Vec3(0.3326, 1.3886, 0.7326), Quat(0.51328, -0.31819, -0.212608, 0.768178).normalized()};
+    s.instruments = {f, h};
+    s.interactions = {{"forceps_left", "vessel_a"},       {"forceps_left", "vessel_b"},      {"needle_holder_right", "vessel_a"},
+                      {"needle_holder_right", "vessel_b"}, {"forceps_left", "suture"},        {"needle_holder_right", "suture"},
+                      {"suture", "vessel_a"},              {"suture", "vessel_b"},            {"forceps_left", "needle_holder_right"}};
+    s.floorZ_mm = -1.0;
+    return s;
+}
+
+// Faster tools than the shipped expert (same path): keeps the test's simulated time short.
+StitchDef quick(StitchDef d)
+{
+    d.moveSpeed_mm_per_s = 8.0;
+    d.driveSpeed_mm_per_s = 1.0;
+    d.turnSpeed_deg_per_s = 200.0;
+    d.extractSpeed_mm_per_s = 4.0;
+    d.pullSpeed_mm_per_s = 10.0;
+    d.jaw_s = 0.15;
+    d.readyHold_s = 0.2;
+    d.stitch_s = 14.0;
+    return d;
+}
+
+struct Run {
+    std::vector<SimEvent> events;
+    std::vector<StitchAutopilot::PhaseStart> history;
+    std::vector<ObjectNodes> nodes;
+    std::vector<std::string> invalid;
+    double t = 0.0;
+};
+
+// stopAt: the run ends when the autopilot reaches this phase (Done: its end).
+Run run(const SceneDef& scene, const StitchDef& def, StitchAutopilot::Phase stopAt = StitchAutopilot::Phase::Done)
+{
+    StitchAutopilot pilot(def);
+    AutopilotFeed feed(pilot);
+    SimulationOptions o;
+    Simulation sim(scene, o, feed);
+    feed.attach(sim);
+    const bool debug = qEnvironmentVariableIsSet("STITCH_DEBUG");
+    QElapsedTimer wall;
+    wall.start();
+    sim.setEventSink([&](const StepContext& ctx, std::span<const SimEvent> added) {
+        if (stopAt != StitchAutopilot::Phase::Done && pilot.phase() == stopAt) sim.loop().stop();
+        if (!debug) return;
+        if (ctx.step % 500 == 0) qDebug("t %.3f s stitch %d phase %d, wall %lld ms", ctx.time_s, pilot.stitch(), int(pilot.phase()), wall.elapsed());
+        for (const SimEvent& e : added) qDebug("  %.3f %s %s %s %.1f", e.t, e.type.c_str(), e.text("object").c_str(), e.text("face").c_str(), e.number("angle_error_deg"));
+    });
+    const LoopStats st = sim.run();
+    Run r;
+    r.events = sim.events();
+    r.history = pilot.history();
+    r.nodes = sim.objectNodes();
+    r.invalid = sim.invalidReasons();
+    r.t = st.time_s;
+    if (qEnvironmentVariableIsSet("STITCH_DEBUG")) {
+        for (const auto& h : r.history) qDebug("phase %d of stitch %d at %.3f s", int(h.phase), h.stitch, h.t_s);
+        for (const SimEvent& e : r.events) {
+            QString s = QString("%1 %2").arg(e.t, 0, 'f', 3).arg(QString::fromStdString(e.type));
+            for (const auto& f : e.fields) {
+                s += " " + QString::fromStdString(f.key) + "=";
+                if (std::holds_alternative<double>(f.value)) s += QString::number(std::get<double>(f.value));
+                else if (std::holds_alternative<std::string>(f.value)) s += QString::fromStdString(std::get<std::string>(f.value));
+                else {
+                    const Vec3 v = std::get<Vec3>(f.value);
+                    s += QString("(%1,%2,%3)").arg(v.x(), 0, 'f', 3).arg(v.y(), 0, 'f', 3).arg(v.z(), 0, 'f', 3);
+                }
+            }
+            qDebug("%s", qPrintable(s));
+        }
+    }
+    return r;
+}
+
+struct Crossing {
+    std::string type, object, face;
+    Vec3 point;
+    double angle;
+    double t;
+};
+
+// Needle entries and exits of stitch k (between its first phase and the next stitch's).
+std::vector<Crossing> crossings(const Run& r, int k)
+{
+    double from = -1.0, to = 1e300;
+    for (const auto& h : r.history) {
+        if (h.stitch == k && from < 0.0) from = h.t_s;
+        if (h.stitch == k + 1) {
+            to = h.t_s;
+            break;
+        }
+    }
+    std::vector<Crossing> out;
+    for (const SimEvent& e : r.events)
+        if ((e.type == "needle_entry" || e.type == "needle_exit") && e.t >= from && e.t < to)
+            out.push_back({e.type, e.text("object"), e.text("face"), std::get<Vec3>(e.field("point_mm")->value),
+                           e.number("angle_error_deg"), e.t});
+    return out;
+}
+
+QString describe(const std::vector<Crossing>& c)
+{
+    QStringList s;
+    for (const auto& x : c)
+        s << QString("%1 %2 %3 (%4 deg)").arg(QString::fromStdString(x.type), QString::fromStdString(x.object),
+                                               QString::fromStdString(x.face)).arg(x.angle, 0, 'f', 1);
+    return s.join("; ");
+}
+
+// Distance of a point from a vessel end's cut plane, from the definition (the
+// settled end lies within a few micrometres of it).
+double fromCut(const VesselDef& v, const Vec3& p) { return (v.origin + v.length_mm * v.axis - p).dot(v.axis.normalized()); }
+
+int countType(const std::vector<SimEvent>& ev, const std::string& type, const std::string& key = {}, const std::string& value = {})
+{
+    int n = 0;
+    for (const SimEvent& e : ev) n += e.type == type && (key.empty() || e.text(key) == value) ? 1 : 0;
+    return n;
+}
+
+// The stitch as the expert must make it: four crossings in order, entry perpendicular, both bites.
+void checkStitch(const std::vector<Crossing>& c, const SceneDef& scene, double bite, double maxAngle)
+{
+    const std::vector<std::array<std::string, 3>> want{{"needle_entry", "vessel_a", "outer"}, {"needle_exit", "vessel_a", "lumen"},
+                                                       {"needle_entry", "vessel_b", "lumen"}, {"needle_exit", "vessel_b", "outer"}};
+    QVERIFY2(c.size() == want.size(), qPrintable(describe(c)));
+    for (std::size_t i = 0; i < want.size(); ++i) {
+        QVERIFY2(c[i].type == want[i][0] && c[i].object == want[i][1] && c[i].face == want[i][2], qPrintable(describe(c)));
+        if (i > 0) QVERIFY(c[i].t >= c[i - 1].t);
+    }
+    QVERIFY2(c[0].angle < maxAngle, qPrintable(describe(c)));
+    const double biteA = fromCut(scene.vessels[0].vessel, c[0].point), biteB = fromCut(scene.vessels[1].vessel, c[3].point);
+    QVERIFY2(std::abs(biteA - bite) < 0.05, qPrintable(QString("bite at A %1 mm, asked %2").arg(biteA).arg(bite)));
+    QVERIFY2(std::abs(biteB - bite) < 0.05, qPrintable(QString("bite at B %1 mm, asked %2").arg(biteB).arg(bite)));
+}
+
+double tailBehind(const Run& r, const Vec3& hole)
+{
+    for (const ObjectNodes& o : r.nodes) {
+        if (o.name != "suture") continue;
+        const auto& x = o.positions;
+        std::size_t best = 0;
+        for (std::size_t i = 0; i < x.size(); ++i)
+            if ((x[i] - hole).norm() < (x[best] - hole).norm()) best = i;
+        double arc = 0.0;
+        for (std::size_t i = best; i + 1 < x.size(); ++i) arc += (x[i + 1] - x[i]).norm();
+        return arc;
+    }
+    return -1.0;
+}
+
+}  // namespace
+
+class TstStitchAutopilot : public QObject {
+    Q_OBJECT
+private slots:
+    void badDefinitionsAreRefused();
+    void expertStitchesThreeTimes();
+    void jitteredEndsAreStillStitchedAtTheBite();
+    void obliqueNoviceEntersAtItsAngle();
+    void bigBiteNoviceBitesWide();
+    void backWallNoviceCatchesTheFarWall();
+};
+
+void TstStitchAutopilot::badDefinitionsAreRefused()
+{
+    StitchDef d;
+    d.angles_deg.clear();
+    QVERIFY_THROWS_EXCEPTION(DefinitionError, StitchAutopilot{d});
+    d = StitchDef{};
+    d.catcher = d.driver;
+    QVERIFY_THROWS_EXCEPTION(DefinitionError, StitchAutopilot{d});
+    d = StitchDef{};
+    d.catchFromTip_mm = d.emerge_mm + 0.1;
+    QVERIFY_THROWS_EXCEPTION(DefinitionError, StitchAutopilot{d});
+    d = StitchDef{};
+    d.angles_deg = {120.0};
+    QVERIFY_THROWS_EXCEPTION(DefinitionError, StitchAutopilot{d});
+}
+
+void TstStitchAutopilot::expertStitchesThreeTimes()
+{
+    const SceneDef scene = endToEnd();
+    const StitchDef def = quick(StitchDef{});
+    const Run r = run(scene, def);
+    const double bite = def.biteWalls * 0.125;
+    for (int k = 0; k < 3; ++k) {
+        const std::vector<Crossing> c = crossings(r, k);
+        checkStitch(c, scene, bite, 10.0);
+        if (QTest::currentTestFailed()) qFatal("stitch %d: %s", k, qPrintable(describe(c)));
+        // The stitch lies at its angle around the axis: 0 is the top, positive toward +y.
+        const Vec3 p = c[0].point;
+        const double angle = std::atan2(p.y(), p.z()) * 180.0 / M_PI;
+        QVERIFY2(std::abs(angle - def.angles_deg[k]) < 3.0, qPrintable(QString("stitch %1 at %2 deg").arg(k).arg(angle)));
+    }
+    // Each needle was taken by the forceps as it came out of B (a hand-over, not a drop).
+    QCOMPARE(countType(r.events, "grasp", "instrument", "forceps_left"), 3);
+    QCOMPARE(countType(r.events, "needle_drop"), 0);
+    QCOMPARE(countType(r.events, "thread_break"), 0);
+    QCOMPARE(countType(r.events, "thread_slid_out"), 0);
+    QVERIFY(r.invalid.empty());
+}
+
+void TstStitchAutopilot::jitteredEndsAreStillStitchedAtTheBite()
+{
+    // Each end moved by 0.2 mm and turned by 5 deg about its cut end, the two in opposite senses.
+    EndPlacement a, b;
+    a.shift = Vec3(0.0, 0.2 * std::sqrt(0.5), 0.2 * std::sqrt(0.5));
+    a.turnZ_deg = 5.0;
+    b.shift = Vec3(0.0, -0.2, 0.0);
+    b.turnY_deg = 5.0;
+    const SceneDef scene = endToEnd(a, b);
+    StitchDef def = quick(StitchDef{});
+    def.angles_deg = {60.0};
+    const Run r = run(scene, def);
+    checkStitch(crossings(r, 0), scene, def.biteWalls * 0.125, 10.0);
+    QCOMPARE(countType(r.events, "grasp", "instrument", "forceps_left"), 1);
+    // The pull stopped with the tail it was asked for.
+    const double tail = tailBehind(r, crossings(r, 0)[0].point);
+    QVERIFY2(std::abs(tail - def.tail_mm) < 0.5, qPrintable(QString("tail %1 mm").arg(tail)));
+}
+
+void TstStitchAutopilot::obliqueNoviceEntersAtItsAngle()
+{
+    const SceneDef scene = endToEnd();
+    StitchDef def = quick(StitchDef{});
+    def.angles_deg = {0.0};
+    def.entryError_deg = 30.0;
+    const Run r = run(scene, def, StitchAutopilot::Phase::Catch);
+    const std::vector<Crossing> c = crossings(r, 0);
+    QVERIFY2(!c.empty() && c[0].type == "needle_entry" && c[0].face == "outer", qPrintable(describe(c)));
+    QVERIFY2(std::abs(c[0].angle - 30.0) < 3.0, qPrintable(describe(c)));
+    // Only the angle is wrong: the bite and the passage are the expert's.
+    checkStitch(c, scene, def.biteWalls * 0.125, 90.0);
+}
+
+void TstStitchAutopilot::bigBiteNoviceBitesWide()
+{
+    const SceneDef scene = endToEnd();
+    StitchDef def = quick(StitchDef{});
+    def.angles_deg = {0.0};
+    def.biteWalls = 4.5;  // 0.56 mm: 1.8 times the expert's
+    const Run r = run(scene, def, StitchAutopilot::Phase::Catch);
+    checkStitch(crossings(r, 0), scene, 4.5 * 0.125, 10.0);
+}
+
+void TstStitchAutopilot::backWallNoviceCatchesTheFarWall()
+{
+    const SceneDef scene = endToEnd();
+    StitchDef def = quick(StitchDef{});
+    def.angles_deg = {0.0};
+    def.backWall = true;
+    const Run r = run(scene, def, StitchAutopilot::Phase::Catch);
+    const std::vector<Crossing> c = crossings(r, 0);
+    const std::vector<std::array<std::string, 3>> want{{"needle_entry", "vessel_a", "outer"}, {"needle_exit", "vessel_a", "lumen"},
+                                                       {"needle_entry", "vessel_a", "lumen"}, {"needle_exit", "vessel_a", "outer"},
+                                                       {"needle_entry", "vessel_b", "lumen"}, {"needle_exit", "vessel_b", "outer"}};
+    QVERIFY2(c.size() == want.size(), qPrintable(describe(c)));
+    for (std::size_t i = 0; i < want.size(); ++i)
+        QVERIFY2(c[i].type == want[i][0] && c[i].object == want[i][1] && c[i].face == want[i][2], qPrintable(describe(c)));
+    QVERIFY2(c[0].angle < 10.0, qPrintable(describe(c)));
+    // The far wall is the opposite side of A: its crossings lie below the axis.
+    QVERIFY(c[2].point.z() < -0.3 && c[3].point.z() < -0.4);
+}
+
+QTEST_GUILESS_MAIN(TstStitchAutopilot)
+#include "tst_stitch_autopilot.moc"
