@@ -71,6 +71,9 @@ std::unique_ptr<simcore::Autopilot> readStitch(const JsonReader& o)
     d.swageClearance_mm = o.number(QStringLiteral("swage_clearance_mm"), d.swageClearance_mm, 0.01, 10.0);
     d.tail_mm = o.number(QStringLiteral("tail_mm"), d.tail_mm, 0.1, 50.0);
     d.maxPull_mm = o.number(QStringLiteral("max_pull_mm"), d.maxPull_mm, 1.0, 200.0);
+    d.safeRadius_mm = o.number(QStringLiteral("safe_radius_mm"), d.safeRadius_mm, 0.5, 50.0);
+    d.waitOut_mm = o.number(QStringLiteral("wait_out_mm"), d.waitOut_mm, 0.01, 50.0);
+    d.stitch_s = o.number(QStringLiteral("stitch_s"), d.stitch_s, 1.0, 3600.0);
     d.moveSpeed_mm_per_s = o.number(QStringLiteral("move_speed_mm_per_s"), d.moveSpeed_mm_per_s, 0.01, 100.0);
     d.driveSpeed_mm_per_s = o.number(QStringLiteral("drive_speed_mm_per_s"), d.driveSpeed_mm_per_s, 0.01, 20.0);
     d.turnSpeed_deg_per_s = o.number(QStringLiteral("turn_speed_deg_per_s"), d.turnSpeed_deg_per_s, 1.0, 2000.0);

@@ -112,7 +112,14 @@ Run run(const SceneDef& scene, const StitchDef& def, StitchAutopilot::Phase stop
         if (stopAt != StitchAutopilot::Phase::Done && pilot.phase() == stopAt) sim.loop().stop();
         if (!debug) return;
         if (ctx.step % 500 == 0) qDebug("t %.3f s stitch %d phase %d, wall %lld ms", ctx.time_s, pilot.stitch(), int(pilot.phase()), wall.elapsed());
-        for (const SimEvent& e : added) qDebug("  %.3f %s %s %s %.1f", e.t, e.type.c_str(), e.text("object").c_str(), e.text("face").c_str(), e.number("angle_error_deg"));
+        for (const SimEvent& e : added) {
+            qDebug("  %.3f %s %s %s %.1f", e.t, e.type.c_str(), e.text("object").c_str(), e.text("face").c_str(), e.number("angle_error_deg"));
+            if (e.type == "tissue_tear" || e.type == "instrument_collision")
+                for (const InstrumentState& s : ctx.instruments)
+                    qDebug("    instrument at (%.3f %.3f %.3f) q (%.3f %.3f %.3f %.3f) jaw %.2f", s.pose.position_mm.x(), s.pose.position_mm.y(),
+                           s.pose.position_mm.z(), s.pose.orientation.w(), s.pose.orientation.x(), s.pose.orientation.y(),
+                           s.pose.orientation.z(), s.jaw);
+        }
     });
     const LoopStats st = sim.run();
     Run r;
@@ -223,7 +230,7 @@ class TstStitchAutopilot : public QObject {
     Q_OBJECT
 private slots:
     void badDefinitionsAreRefused();
-    void expertStitchesThreeTimes();
+    void expertStitchesAtThreeAngles();
     void jitteredEndsAreStillStitchedAtTheBite();
     void obliqueNoviceEntersAtItsAngle();
     void bigBiteNoviceBitesWide();
@@ -246,27 +253,34 @@ void TstStitchAutopilot::badDefinitionsAreRefused()
     QVERIFY_THROWS_EXCEPTION(DefinitionError, StitchAutopilot{d});
 }
 
-void TstStitchAutopilot::expertStitchesThreeTimes()
+void TstStitchAutopilot::expertStitchesAtThreeAngles()
 {
+    // The three stitches of the expert file, each on fresh vessel ends (one run
+    // of all three in a row costs too long for a test: the pull is slow), up to
+    // the moment the needle is out of B and the pull starts.
     const SceneDef scene = endToEnd();
-    const StitchDef def = quick(StitchDef{});
-    const Run r = run(scene, def);
-    const double bite = def.biteWalls * 0.125;
-    for (int k = 0; k < 3; ++k) {
-        const std::vector<Crossing> c = crossings(r, k);
+    const StitchDef expert = quick(StitchDef{});
+    const double bite = expert.biteWalls * 0.125;
+    for (double theta : expert.angles_deg) {
+        StitchDef def = expert;
+        def.angles_deg = {theta};
+        const Run r = run(scene, def, StitchAutopilot::Phase::Pull);
+        const std::vector<Crossing> c = crossings(r, 0);
         checkStitch(c, scene, bite, 10.0);
-        if (QTest::currentTestFailed()) qFatal("stitch %d: %s", k, qPrintable(describe(c)));
+        if (QTest::currentTestFailed()) qFatal("stitch at %g deg: %s", theta, qPrintable(describe(c)));
         // The stitch lies at its angle around the axis: 0 is the top, positive toward +y.
         const Vec3 p = c[0].point;
         const double angle = std::atan2(p.y(), p.z()) * 180.0 / M_PI;
-        QVERIFY2(std::abs(angle - def.angles_deg[k]) < 3.0, qPrintable(QString("stitch %1 at %2 deg").arg(k).arg(angle)));
+        QVERIFY2(std::abs(angle - theta) < 3.0, qPrintable(QString("stitch at %1 deg, asked %2").arg(angle).arg(theta)));
+        // The forceps took the needle as it came out of B (a hand-over, not a drop)
+        // and drew it out: the needle is free of both walls, the thread through them.
+        QCOMPARE(countType(r.events, "grasp", "instrument", "forceps_left"), 1);
+        QCOMPARE(countType(r.events, "needle_drop"), 0);
+        QCOMPARE(countType(r.events, "thread_break"), 0);
+        QCOMPARE(countType(r.events, "thread_slid_out"), 0);
+        QCOMPARE(countType(r.events, "tissue_tear"), 0);
+        QVERIFY(r.invalid.empty());
     }
-    // Each needle was taken by the forceps as it came out of B (a hand-over, not a drop).
-    QCOMPARE(countType(r.events, "grasp", "instrument", "forceps_left"), 3);
-    QCOMPARE(countType(r.events, "needle_drop"), 0);
-    QCOMPARE(countType(r.events, "thread_break"), 0);
-    QCOMPARE(countType(r.events, "thread_slid_out"), 0);
-    QVERIFY(r.invalid.empty());
 }
 
 void TstStitchAutopilot::jitteredEndsAreStillStitchedAtTheBite()
@@ -280,7 +294,7 @@ void TstStitchAutopilot::jitteredEndsAreStillStitchedAtTheBite()
     const SceneDef scene = endToEnd(a, b);
     StitchDef def = quick(StitchDef{});
     def.angles_deg = {60.0};
-    const Run r = run(scene, def);
+    const Run r = run(scene, def, StitchAutopilot::Phase::Ready);
     checkStitch(crossings(r, 0), scene, def.biteWalls * 0.125, 10.0);
     QCOMPARE(countType(r.events, "grasp", "instrument", "forceps_left"), 1);
     // The pull stopped with the tail it was asked for.

@@ -29,7 +29,8 @@ void validate(const StitchDef& d)
                         {d.wallClearance_mm, "wallClearance_mm"}, {d.approachArc_mm, "approachArc_mm"},
                         {d.clearance_mm, "clearance_mm"}, {d.emerge_mm, "emerge_mm"}, {d.catchFromTip_mm, "catchFromTip_mm"},
                         {d.catchReach_mm, "catchReach_mm"}, {d.swageClearance_mm, "swageClearance_mm"}, {d.tail_mm, "tail_mm"},
-                        {d.maxPull_mm, "maxPull_mm"}, {d.moveSpeed_mm_per_s, "moveSpeed_mm_per_s"},
+                        {d.maxPull_mm, "maxPull_mm"}, {d.safeRadius_mm, "safeRadius_mm"}, {d.waitOut_mm, "waitOut_mm"},
+                        {d.moveSpeed_mm_per_s, "moveSpeed_mm_per_s"},
                         {d.driveSpeed_mm_per_s, "driveSpeed_mm_per_s"}, {d.turnSpeed_deg_per_s, "turnSpeed_deg_per_s"},
                         {d.extractSpeed_mm_per_s, "extractSpeed_mm_per_s"}, {d.pullSpeed_mm_per_s, "pullSpeed_mm_per_s"},
                         {d.jaw_s, "jaw_s"}, {d.readyHold_s, "readyHold_s"}, {d.stitch_s, "stitch_s"},
@@ -222,6 +223,44 @@ struct Plan {
         const Keyframe k = last(h);
         move(h, k.pose, jaw, dur);
     }
+    // Hand h goes from where it is to p around the vessels: out radially from
+    // the axis line (point o, direction a) to rSafe, around the axis at that
+    // radius, and in to p, turning on the way; its jaws never sweep the walls.
+    void around(int h, const Pose& p, double jaw, const Vec3& o, const Vec3& a, double rSafe, double speed)
+    {
+        const Pose from = last(h).pose;
+        auto radial = [&](const Vec3& x) { const Vec3 d = x - o; return Vec3(d - a * a.dot(d)); };
+        auto out = [&](const Vec3& x) {
+            const Vec3 r = radial(x);
+            const Vec3 dir = r.norm() > 1e-6 ? Vec3(r.normalized()) : Vec3(a.unitOrthogonal());
+            return Vec3(x - r + std::max(rSafe, r.norm()) * dir);
+        };
+        const Vec3 a0 = out(from.position_mm), a1 = out(p.position_mm);
+        std::vector<Vec3> pts{from.position_mm, a0};
+        const Vec3 r0 = radial(a0), r1 = radial(a1);
+        const double ang = std::atan2(r0.cross(r1).dot(a), r0.dot(r1));
+        const int n = std::max(1, int(std::ceil(std::abs(ang) / 0.3)));
+        for (int i = 1; i <= n; ++i) {
+            const double f = double(i) / n;
+            const Vec3 r = Eigen::AngleAxisd(f * ang, a) * r0;
+            pts.push_back(o + a * (a.dot(a0 - o) + f * a.dot(a1 - a0)) + r.normalized() * ((1 - f) * r0.norm() + f * r1.norm()));
+        }
+        pts.push_back(p.position_mm);
+        double total = 0.0;
+        for (std::size_t i = 1; i < pts.size(); ++i) total += (pts[i] - pts[i - 1]).norm();
+        holdAll(t);
+        double acc = 0.0;
+        for (std::size_t i = 1; i < pts.size(); ++i) {
+            const double len = (pts[i] - pts[i - 1]).norm();
+            if (len < 1e-9) continue;
+            acc += len;
+            t += std::max(0.05, len / speed);
+            // Turn only while going around, out of reach of the walls.
+            const double f = i == 1 ? 0.0 : (i + 1 == pts.size() ? 1.0 : std::min(1.0, (acc - (pts[1] - pts[0]).norm()) / std::max(1e-9, total - (pts[1] - pts[0]).norm() - (pts.back() - pts[pts.size() - 2]).norm())));
+            put(h, t, Pose{pts[i], slerp(from.orientation, p.orientation, f)}, jaw);
+        }
+        holdAll(t);
+    }
     // Hand h carries the needle (held as needleInTool) along f(s), s in [0, 1].
     void needle(int h, const Pose& needleInTool, const std::function<Pose(double)>& f, double dur)
     {
@@ -323,6 +362,15 @@ void StitchAutopilot::startPhase(double t, const Simulation& sim)
     const Pose exitB = nd.at(Q, wB, -B.axis);
     const Pose driverRest = instrumentOn(scene, def_.driver, "StitchDef.driver").restPose;
     const Pose catcherRest = instrumentOn(scene, def_.catcher, "StitchDef.catcher").restPose;
+    // The line the vessels lie along, and where the idle forceps waits: out of
+    // the needle holder's way, further out from that line than its rest pose.
+    const Vec3 axisO = 0.5 * (A.cut + B.cut), axisD = (A.axis - B.axis).normalized();
+    Pose catcherWait = catcherRest;
+    {
+        Vec3 r = catcherRest.position_mm - axisO;
+        r -= axisD * axisD.dot(r);
+        catcherWait.position_mm += def_.waitOut_mm * r.normalized() - def_.waitOut_mm * axisD;
+    }
 
     switch (phase_) {
     case Phase::HandBack: {
@@ -340,17 +388,28 @@ void StitchAutopilot::startPhase(double t, const Simulation& sim)
         const Pose c = plan.last(cat).pose;
         const Pose back{c.position_mm - c.orientation * Vec3(2.0, 0.0, 0.0), c.orientation};
         plan.move(cat, back, 1.0, moveTime(c.position_mm, back.position_mm, def_.moveSpeed_mm_per_s));
-        plan.move(cat, catcherRest, 1.0, moveTime(back.position_mm, catcherRest.position_mm, def_.moveSpeed_mm_per_s));
+        plan.around(cat, catcherWait, 1.0, axisO, axisD, def_.safeRadius_mm, def_.moveSpeed_mm_per_s);
         break;
     }
     case Phase::Approach: {
+        // The idle forceps steps out of the way first.
+        if ((plan.last(cat).pose.position_mm - catcherWait.position_mm).norm() > 1e-6)
+            plan.move(cat, catcherWait, 1.0, moveTime(plan.last(cat).pose.position_mm, catcherWait.position_mm, def_.moveSpeed_mm_per_s));
         // The holder has the needle: remember how, from the state.
         const Pose nowN = asPose(needleNow(sim, nodes));
         needleInTool_[drv] = compose(inverse(plan.last(drv).pose), nowN);
         const Pose poised = nd.advanced(entry, -def_.approachArc_mm / nd.R);
         const Pose high{poised.position_mm + def_.clearance_mm * wA, poised.orientation};
         const Pose tf = inverse(needleInTool_[drv]);
-        plan.move(drv, compose(high, tf), 0.0, moveTime(nd.tip(nowN), nd.tip(high), def_.moveSpeed_mm_per_s));
+        // Up first, across above the vessels, then down onto the bite's side:
+        // the tip must not cross a wall on the way.
+        const double zSafe = std::max(A.cut.z(), B.cut.z()) + A.rOut + def_.clearance_mm + 0.5;
+        const Vec3 tipNow = nd.tip(nowN);
+        const Pose lift{nowN.position_mm + Vec3(0.0, 0.0, std::max(0.0, zSafe - tipNow.z())), nowN.orientation};
+        const Pose over{high.position_mm + Vec3(0.0, 0.0, std::max(0.0, zSafe - nd.tip(high).z())), high.orientation};
+        plan.move(drv, compose(lift, tf), 0.0, moveTime(tipNow, nd.tip(lift), def_.moveSpeed_mm_per_s));
+        plan.move(drv, compose(over, tf), 0.0, moveTime(nd.tip(lift), nd.tip(over), def_.moveSpeed_mm_per_s));
+        plan.move(drv, compose(high, tf), 0.0, moveTime(nd.tip(over), nd.tip(high), def_.moveSpeed_mm_per_s));
         plan.move(drv, compose(poised, tf), 0.0, moveTime(nd.tip(high), nd.tip(poised), 0.5 * def_.moveSpeed_mm_per_s));
         break;
     }
@@ -420,17 +479,19 @@ void StitchAutopilot::startPhase(double t, const Simulation& sim)
         const Pose n = asPose(needleNow(sim, nodes));
         const double phi = def_.catchFromTip_mm / nd.R;
         const Vec3 g = n.position_mm + n.orientation * Vec3(nd.R * std::cos(phi), nd.R * std::sin(phi), 0.0);
-        const Vec3 y = (n.orientation * Vec3(std::sin(phi), -std::cos(phi), 0.0)).normalized();
-        // Jaws across the needle pointing at its centre, like the holder's: drawn
-        // out along the arc, they stay outside the needle's circle, above the wall.
-        const Vec3 x = (n.position_mm - g).normalized();
+        const Vec3 toTip = (n.orientation * Vec3(std::sin(phi), -std::cos(phi), 0.0)).normalized();
+        // Jaws along the emerged needle, their tip toward the wall, closing across
+        // the needle's plane: they take the part that is out and, drawn along the
+        // arc, stay on its tangent, outside the needle's circle and above the wall.
+        const Vec3 x = -toTip;
+        const Vec3 z = (n.orientation * Vec3::UnitZ()).normalized();
         Eigen::Matrix3d m;
         m.col(0) = x;
-        m.col(1) = y;
-        m.col(2) = x.cross(y);
+        m.col(1) = z.cross(x);
+        m.col(2) = z;
         const Quat q(m);
         const Pose grasp{g + def_.catchReach_mm * x, q};
-        const Pose pre{grasp.position_mm - 2.0 * x, q};
+        const Pose pre{grasp.position_mm - 1.5 * x, q};
         const Pose high{pre.position_mm + def_.clearance_mm * wB, q};
         const Vec3 from = plan.last(cat).pose.position_mm;
         plan.move(cat, high, 1.0, moveTime(from, high.position_mm, def_.moveSpeed_mm_per_s));
@@ -448,10 +509,7 @@ void StitchAutopilot::startPhase(double t, const Simulation& sim)
         const Pose h = plan.last(drv).pose;
         const Pose back{h.position_mm - h.orientation * Vec3(2.0, 0.0, 0.0), h.orientation};
         plan.move(drv, back, 1.0, moveTime(h.position_mm, back.position_mm, def_.moveSpeed_mm_per_s));
-        // Out sideways at its height first, then up to the rest pose: not through the vessels.
-        const Pose side{Vec3(driverRest.position_mm.x(), driverRest.position_mm.y(), back.position_mm.z()), driverRest.orientation};
-        plan.move(drv, side, 1.0, moveTime(back.position_mm, side.position_mm, def_.moveSpeed_mm_per_s));
-        plan.move(drv, driverRest, 1.0, moveTime(side.position_mm, driverRest.position_mm, def_.moveSpeed_mm_per_s));
+        plan.around(drv, driverRest, 1.0, axisO, axisD, def_.safeRadius_mm, def_.moveSpeed_mm_per_s);
         // How far the needle is out: arc from the tip to the point nearest B's exit hole.
         const double arcOut = needleArcLength(scene.suture->suture) + def_.swageClearance_mm;
         double outNow = 0.0;

@@ -191,6 +191,32 @@ void SutureStage::addPierces(const StepContext& ctx, SutureOutput& out)
     }
 }
 
+void SutureStage::passHoles()
+{
+    // A hole on the held needle only records where the needle crosses it. Once
+    // the needle's body has left it (turned about its tip in a lumen, say), the
+    // needle has in effect gone through: the hole takes the thread behind the
+    // swage instead, which is what a surgeon's pull through it leaves.
+    if (!suture_.hasNeedle(0)) return;
+    constexpr double kOffNeedle_mm = 0.1;  // well above the polygon's 0.02 mm sagitta, below a wall thickness
+    const double swage = suture_.swageArc(0);
+    const auto& x = suture_.positions(0);
+    const int ne = suture_.needleEdgeCount(0);
+    for (int& id : pierceIds_) {
+        const ConstraintState& c = suture_.constraint(id);
+        if (!c.active || c.piece != 0 || c.s >= swage) continue;
+        double best = 1e300;
+        for (int e = 0; e < ne; ++e) {
+            const double t = closestOnSegment(c.point, x[e], x[e + 1]);
+            best = std::min(best, (x[e] + t * (x[e + 1] - x[e]) - c.point).norm());
+        }
+        if (best <= kOffNeedle_mm) continue;
+        const SurfaceAnchor anchor = c.anchor;
+        suture_.release(id);
+        id = suture_.pierce(0, swage + 1e-6, anchor);
+    }
+}
+
 void SutureStage::fillOutput(const StepContext& ctx, SutureOutput& out)
 {
     out.pieces.resize(suture_.pieceCount());
@@ -225,6 +251,7 @@ void SutureStage::step(const StepContext& ctx)
     updateEnvironment(ctx);
     updateHands(ctx, out);
     addPierces(ctx, out);
+    passHoles();
     suture_.step(ctx.dt_s);
     fillOutput(ctx, out);
 }

@@ -39,6 +39,7 @@ private:
     void updateEnvironment(const StepContext& ctx);
     void updateHands(const StepContext& ctx, SutureOutput& out);
     void addPierces(const StepContext& ctx, SutureOutput& out);
+    void passHoles();
     void fillOutput(const StepContext& ctx, SutureOutput& out);
     NeedlePose currentNeedlePose() const;
 

@@ -39,12 +39,16 @@ struct StitchDef {
     double wallClearance_mm = 0.3;     // back-wall path: how far below A's far outer surface the tip goes, mm
     double approachArc_mm = 0.5;       // the approach ends with this length of the entry arc above the wall, mm
     double clearance_mm = 1.5;         // height of the free approach above the entry point, mm
-    double emerge_mm = 0.8;            // arc of needle driven out of B's outer wall before the hand-over, mm
+    // Arc of needle driven out of B's outer wall before the hand-over, mm. More
+    // would bring the holder's jaws (at the needle's middle) against B's far wall.
+    double emerge_mm = 0.6;
     double catchFromTip_mm = 0.35;     // the forceps takes the needle this far behind its tip (arc), mm
-    double catchReach_mm = 0.6;        // the needle lies this far behind the closed forceps tip, along the jaws, mm
+    double catchReach_mm = 0.1;        // the forceps' closed tip lies this far beyond that point toward the wall, mm
     double swageClearance_mm = 0.5;    // the needle is drawn out along its arc until its swage is this far past B, mm
     double tail_mm = 3.0;              // thread left behind A's entry hole when the pull stops, mm
     double maxPull_mm = 40.0;          // the pull stops after this distance even if the tail is longer, mm
+    double safeRadius_mm = 3.5;        // tools going around the vessels keep their tips this far from the axis, mm
+    double waitOut_mm = 2.0;           // the idle forceps waits this much further out (and back toward A) than its rest pose, mm
     double moveSpeed_mm_per_s = 4.0;   // free tool moves, mm/s
     double driveSpeed_mm_per_s = 0.6;  // needle tip speed in and near tissue, mm/s
     double turnSpeed_deg_per_s = 120;  // needle rotation while its tip crosses the lumen and the gap, deg/s
