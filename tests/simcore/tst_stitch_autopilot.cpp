@@ -112,6 +112,14 @@ Run run(const SceneDef& scene, const StitchDef& def, StitchAutopilot::Phase stop
         if (stopAt != StitchAutopilot::Phase::Done && pilot.phase() == stopAt) sim.loop().stop();
         if (!debug) return;
         if (ctx.step % 500 == 0) qDebug("t %.3f s stitch %d phase %d, wall %lld ms", ctx.time_s, pilot.stitch(), int(pilot.phase()), wall.elapsed());
+        static bool reported = false;
+        if (!reported && ctx.step % 10 == 0)
+            for (const ObjectNodes& o : sim.objectNodes())
+                for (const Vec3& p : o.positions)
+                    if (!reported && !p.allFinite()) {
+                        reported = true;
+                        qDebug("non-finite node in %s at %.3f s", o.name.c_str(), ctx.time_s);
+                    }
         for (const SimEvent& e : added) {
             qDebug("  %.3f %s %s %s %.1f", e.t, e.type.c_str(), e.text("object").c_str(), e.text("face").c_str(), e.number("angle_error_deg"));
             if (e.type == "tissue_tear" || e.type == "instrument_collision")
@@ -232,6 +240,7 @@ private slots:
     void badDefinitionsAreRefused();
     void expertStitchesAtThreeAngles();
     void jitteredEndsAreStillStitchedAtTheBite();
+    void pullLeavesTheTail();
     void obliqueNoviceEntersAtItsAngle();
     void bigBiteNoviceBitesWide();
     void backWallNoviceCatchesTheFarWall();
@@ -294,12 +303,26 @@ void TstStitchAutopilot::jitteredEndsAreStillStitchedAtTheBite()
     const SceneDef scene = endToEnd(a, b);
     StitchDef def = quick(StitchDef{});
     def.angles_deg = {60.0};
-    const Run r = run(scene, def, StitchAutopilot::Phase::Ready);
+    const Run r = run(scene, def, StitchAutopilot::Phase::Pull);
     checkStitch(crossings(r, 0), scene, def.biteWalls * 0.125, 10.0);
     QCOMPARE(countType(r.events, "grasp", "instrument", "forceps_left"), 1);
-    // The pull stopped with the tail it was asked for.
-    const double tail = tailBehind(r, crossings(r, 0)[0].point);
+    QCOMPARE(countType(r.events, "tissue_tear"), 0);
+}
+
+void TstStitchAutopilot::pullLeavesTheTail()
+{
+    const SceneDef scene = endToEnd();
+    StitchDef def = quick(StitchDef{});
+    def.angles_deg = {qEnvironmentVariableIsSet("STITCH_ONLY") ? qEnvironmentVariable("STITCH_ONLY").toDouble() : 0.0};
+    const Run r = run(scene, def, StitchAutopilot::Phase::Ready);
+    const std::vector<Crossing> c = crossings(r, 0);
+    QVERIFY2(c.size() == 4, qPrintable(describe(c)));
+    for (const ObjectNodes& o : r.nodes)
+        for (const Vec3& p : o.positions) QVERIFY2(p.allFinite(), o.name.c_str());
+    // The pull stopped with the tail it was asked for, the thread through A's hole.
+    const double tail = tailBehind(r, c[0].point);
     QVERIFY2(std::abs(tail - def.tail_mm) < 0.5, qPrintable(QString("tail %1 mm").arg(tail)));
+    QCOMPARE(countType(r.events, "thread_slid_out"), 0);
 }
 
 void TstStitchAutopilot::obliqueNoviceEntersAtItsAngle()
