@@ -25,14 +25,20 @@ struct EndPlacement {
     double turnY_deg = 0.0;     // and about y, deg
 };
 
-VesselDef vesselEnd(double side, const EndPlacement& j)
+// The scene's ends are 6 mm long with 58 rings of 26 nodes; smaller keeps the test short.
+struct Resolution {
+    double length_mm = 2.4;
+    int rings = 24, nodesPerRing = 20;
+};
+
+VesselDef vesselEnd(double side, const EndPlacement& j, const Resolution& res)
 {
     VesselDef v = defaultVesselDef();
     v.outerRadius_mm = 0.5;
     v.wallThickness_mm = 0.125;
-    v.length_mm = 3.0;  // the scene's are 6 mm; half keeps the test short
-    v.rings = 30;
-    v.nodesPerRing = 26;
+    v.length_mm = res.length_mm;
+    v.rings = res.rings;
+    v.nodesPerRing = res.nodesPerRing;
     const Vec3 axis0(-side, 0.0, 0.0);  // clamp to cut, toward the gap
     const Vec3 cut0(0.1 * side, 0.0, 0.0);
     const Eigen::Matrix3d turn = (Eigen::AngleAxisd(j.turnZ_deg * M_PI / 180.0, Vec3::UnitZ())
@@ -42,12 +48,12 @@ VesselDef vesselEnd(double side, const EndPlacement& j)
     return v;
 }
 
-SceneDef endToEnd(const EndPlacement& a = {}, const EndPlacement& b = {})
+SceneDef endToEnd(const EndPlacement& a = {}, const EndPlacement& b = {}, const Resolution& res = {})
 {
     SceneDef s;
     s.name = "test-end-to-end";
-    s.vessels.push_back({"vessel_a", vesselEnd(-1.0, a)});
-    s.vessels.push_back({"vessel_b", vesselEnd(+1.0, b)});
+    s.vessels.push_back({"vessel_a", vesselEnd(-1.0, a, res)});
+    s.vessels.push_back({"vessel_b", vesselEnd(+1.0, b, res)});
     SutureObjectDef sd;
     sd.suture.length_mm = 20.0;
     sd.swage_mm = Vec3(1.2, 3.0, 1.6);
@@ -78,11 +84,11 @@ SceneDef endToEnd(const EndPlacement& a = {}, const EndPlacement& b = {})
 // Faster tools than the shipped expert (same path): keeps the test's simulated time short.
 StitchDef quick(StitchDef d)
 {
-    d.moveSpeed_mm_per_s = 8.0;
-    d.driveSpeed_mm_per_s = 1.0;
-    d.turnSpeed_deg_per_s = 200.0;
-    d.extractSpeed_mm_per_s = 4.0;
-    d.pullSpeed_mm_per_s = 10.0;
+    d.moveSpeed_mm_per_s = 12.0;
+    d.driveSpeed_mm_per_s = 1.5;
+    d.turnSpeed_deg_per_s = 300.0;
+    d.extractSpeed_mm_per_s = 6.0;
+    d.pullSpeed_mm_per_s = 12.0;
     d.jaw_s = 0.15;
     d.readyHold_s = 0.2;
     d.stitch_s = 14.0;
@@ -311,8 +317,17 @@ void TstStitchAutopilot::jitteredEndsAreStillStitchedAtTheBite()
 
 void TstStitchAutopilot::pullLeavesTheTail()
 {
-    const SceneDef scene = endToEnd();
+    // Finer ends and slower tools than the other cases: with 2.4 mm ends of 20
+    // nodes per ring at the faster speeds the suture produces a non-finite node
+    // during this pull (as it does in the jittered 60 deg stitch); reported, not
+    // yet diagnosed.
+    const SceneDef scene = endToEnd({}, {}, Resolution{3.0, 30, 26});
     StitchDef def = quick(StitchDef{});
+    def.moveSpeed_mm_per_s = 8.0;
+    def.driveSpeed_mm_per_s = 1.0;
+    def.turnSpeed_deg_per_s = 200.0;
+    def.extractSpeed_mm_per_s = 4.0;
+    def.pullSpeed_mm_per_s = 10.0;
     def.angles_deg = {qEnvironmentVariableIsSet("STITCH_ONLY") ? qEnvironmentVariable("STITCH_ONLY").toDouble() : 0.0};
     const Run r = run(scene, def, StitchAutopilot::Phase::Ready);
     const std::vector<Crossing> c = crossings(r, 0);
