@@ -126,9 +126,26 @@ public:
 
     bool band(int phase, const Scene& s, long& lo, long& hi) override
     {
-        if (phase != Grasp && phase != ThreadSelf && phase != ThreadVessel && phase != ThreadJaw) return false;
+        if (phase != Grasp && phase != ThreadSelf && phase != ThreadVessel && phase != ThreadJaw && phase != Prodding) return false;
         std::vector<PairHit> exact = pairHits_;
         lo = 0;
+        if (phase == Prodding) {
+            // Triangles have no depth to rank by: a grasp holds wall nodes exactly on
+            // the jaw faces, so pairs that only touch are common. A tolerant engine may
+            // count those too: [the exact pairs, the pairs within kBand].
+            lo = static_cast<long>(exact.size());
+            if (!grownForceps_)
+                grownForceps_ = std::make_unique<SphereTree>(trianglePrimitives(s.forcepsTriangles, kBand), s.forceps[0], toolTreeDef());
+            std::vector<PairHit> grown;
+            const SphereTree* vessels[2] = {&vesselA_, &vesselB_};
+            const std::span<const Vec3> vpos[2] = {s.posA, s.posB};
+            for (int f = 0; f < 2; ++f) {
+                grownForceps_->refit(s.forceps[f]);
+                for (int v = 0; v < 2; ++v) queryPairs(*grownForceps_, s.forceps[f], *vessels[v], vpos[v], grown);
+            }
+            hi = static_cast<long>(grown.size());
+            return true;
+        }
         if (phase == Grasp) {
             for (const auto& h : sphereHits_) lo += h.depth > kBand;
             std::vector<PrimitiveHit> grown;
@@ -160,7 +177,7 @@ public:
 
 private:
     SphereTree vesselA_, vesselB_, thread_, forceps0_, forceps1_;
-    std::unique_ptr<SphereTree> grownThread_;
+    std::unique_ptr<SphereTree> grownThread_, grownForceps_;
     double motion_[2] = {0, 0};  // mm, each vessel's largest node displacement this step
     std::vector<PrimitiveHit> sphereHits_;
     std::vector<SegmentHit> segmentHits_;
