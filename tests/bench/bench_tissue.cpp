@@ -173,6 +173,16 @@ double timeTo(const Curve& c, double level)
 
 QJsonValue jsonMs(double v) { return std::isnan(v) ? QJsonValue() : QJsonValue(std::round(v * 100) / 100); }
 
+const char* preconditionerName(simcore::PcgPreconditioner p)
+{
+    switch (p) {
+    case simcore::PcgPreconditioner::RestCholesky: return "rest-cholesky";
+    case simcore::PcgPreconditioner::IncompleteCholesky: return "incomplete-cholesky";
+    case simcore::PcgPreconditioner::Multigrid: return "multigrid";
+    }
+    return "?";
+}
+
 struct RelaxParams {
     double alphaScale = 1.0, maxDistance = std::numeric_limits<double>::infinity(), cutoff = 0.0;
 };
@@ -207,7 +217,7 @@ int run(const BenchArgs& args)
     const bool noCache = a.removeAll(QStringLiteral("--no-cache")) > 0;
     // Quick exploration of the default solver's settings: its tracking rows only.
     const bool pcgOnly = a.removeAll(QStringLiteral("--pcg-only")) > 0;
-    int localSweeps = -1, cgIterations = -1;
+    int localSweeps = -1, cgIterations = -1, mgDegree = -1;
     QString preconditioner;
     QList<int> sizesOption;
     QList<double> deltasOption;
@@ -218,6 +228,7 @@ int run(const BenchArgs& args)
         else if (a[i] == QLatin1String("--local-sweeps") && i + 1 < a.size()) localSweeps = a[++i].toInt();
         else if (a[i] == QLatin1String("--cg-iterations") && i + 1 < a.size()) cgIterations = a[++i].toInt();
         else if (a[i] == QLatin1String("--preconditioner") && i + 1 < a.size()) preconditioner = a[++i];
+        else if (a[i] == QLatin1String("--mg-degree") && i + 1 < a.size()) mgDegree = a[++i].toInt();
         else if (a[i] == QLatin1String("--deltas") && i + 1 < a.size()) {
             for (const QString& v : a[++i].split(QLatin1Char(','))) deltasOption.append(v.toDouble());
         } else if (a[i] == QLatin1String("--sizes") && i + 1 < a.size()) {
@@ -225,7 +236,7 @@ int run(const BenchArgs& args)
         }
         else {
             std::fprintf(stderr, "bench tissue: unknown option '%s'\n"
-                                 "usage: microsim-cli bench tissue [--json] [--quick] [--plot FILE.svg] [--cache DIR | --no-cache] [--sizes 1000,3000,...] [--deltas 0.2,1] [--local-sweeps N] [--cg-iterations N] [--preconditioner cholesky|ic] [--pcg-only]\n",
+                                 "usage: microsim-cli bench tissue [--json] [--quick] [--plot FILE.svg] [--cache DIR | --no-cache] [--sizes 1000,3000,...] [--deltas 0.2,1] [--local-sweeps N] [--cg-iterations N] [--preconditioner cholesky|ic|multigrid] [--mg-degree N] [--pcg-only]\n",
                          qPrintable(a[i]));
             return 2;
         }
@@ -263,6 +274,8 @@ int run(const BenchArgs& args)
                 if (cgIterations > 0) pcg->def().cgIterations = cgIterations;
                 if (preconditioner == QLatin1String("ic")) pcg->def().preconditioner = simcore::PcgPreconditioner::IncompleteCholesky;
                 else if (preconditioner == QLatin1String("cholesky")) pcg->def().preconditioner = simcore::PcgPreconditioner::RestCholesky;
+                else if (preconditioner == QLatin1String("multigrid")) pcg->def().preconditioner = simcore::PcgPreconditioner::Multigrid;
+                if (mgDegree > 0) pcg->def().multigrid.smootherDegree = mgDegree;
                 pcgPtr = pcg.get();
                 err << "tissue: newton-pcg factor " << msSince(t0) << " ms, " << pcg->factorNonZeros() << " nonzeros" << Qt::endl;
                 relax = std::make_unique<simcore::RelaxationSolver>(sc.vessel.mesh, kGravity);
@@ -324,7 +337,8 @@ int run(const BenchArgs& args)
                                             {"max_distance_mm", std::isfinite(tuned[b].maxDistance) ? QJsonValue(tuned[b].maxDistance) : QJsonValue()},
                                             {"force_cutoff_uN", tuned[b].cutoff}, {"breadth_first", true}}));
                 rows.append(row(kDefaultSolver, tp, QJsonObject{{"cg_iterations", pcgPtr->def().cgIterations},
-                                                                {"preconditioner", pcgPtr->def().preconditioner == simcore::PcgPreconditioner::IncompleteCholesky ? "incomplete-cholesky" : "rest-cholesky"},
+                                                                {"preconditioner", preconditionerName(pcgPtr->effectivePreconditioner())},
+                                                                {"mg_smoother_degree", pcgPtr->def().multigrid.smootherDegree},
                                                                 {"predictor", pcgPtr->def().predictor},
                                                                 {"local_sweeps", pcgPtr->def().localSweeps},
                                                                 {"local_depth", pcgPtr->def().localDepth}}));

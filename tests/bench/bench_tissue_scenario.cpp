@@ -108,15 +108,19 @@ References computeReferences(const Scenario& sc, const QString& cacheDir)
     simcore::NewtonSolver newton(sc.vessel.mesh, kGravity);
     // Inexact Newton (PCG) brings each frame close, exact Newton (direct) finishes
     // it: the reference is defined by its residual, not by the solver that got there.
+    // Multigrid-preconditioned CG with a tight tolerance usually reaches 1e-10 alone,
+    // at a fraction of a sparse factorisation per iteration (10k nodes: minutes instead
+    // of the quarter hour exact Newton alone took); exact Newton finishes what it leaves.
     simcore::PcgNewtonDef pd;
-    pd.cgIterations = 10;
-    pd.cgTolerance = 1e-5;
+    pd.preconditioner = simcore::PcgPreconditioner::Multigrid;
+    pd.cgIterations = 200;
+    pd.cgTolerance = 1e-6;
     simcore::PcgNewtonSolver start(sc.vessel.mesh, kGravity, pd);
     simcore::MassSpringState s = simcore::restState(sc.vessel.mesh);
     for (int f = 1; f <= sc.frames; ++f) {
         sc.apply(s, f);
         start.prepare(s);
-        for (int k = 0; k < 8 && start.model().residual(s).relative() > 1e-8; ++k) start.iterate(s);
+        for (int k = 0; k < 40 && start.model().residual(s).relative() > 1e-10; ++k) start.iterate(s);
         const double rel = newton.solve(s, 1e-10, 30);
         out.worstResidual = std::max(out.worstResidual, rel);
         out.frames.push_back(s.positions);

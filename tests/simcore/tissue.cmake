@@ -4,3 +4,4 @@ microsim_add_test(tst_tissue_vessel_stiffness SOURCES tst_tissue_vessel_stiffnes
 microsim_add_test(tst_tissue_integrators SOURCES tst_tissue_integrators.cpp LIBS simcore LABEL simcore)
 microsim_add_test(tst_tissue_quasi_static SOURCES tst_tissue_quasi_static.cpp LIBS simcore LABEL simcore)
 microsim_add_test(tst_tissue_external_force SOURCES tst_tissue_external_force.cpp LIBS simcore LABEL simcore)
+microsim_add_test(tst_tissue_multigrid SOURCES tst_tissue_multigrid.cpp LIBS simcore LABEL simcore)

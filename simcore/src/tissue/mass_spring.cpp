@@ -25,6 +25,9 @@ void validate(const MassSpringTemplate& mesh)
     if (mesh.restLengths.size() != mesh.linkCount() || mesh.linkLaw.size() != mesh.linkCount()
         || mesh.linkScale.size() != mesh.linkCount())
         throw DefinitionError("MassSpringTemplate", "per-link arrays differ in length");
+    if (!mesh.grid.empty() && mesh.grid.nodeCount() != mesh.nodeCount())
+        throw DefinitionError("MassSpringTemplate.grid", "covers " + std::to_string(mesh.grid.nodeCount())
+                                                             + " nodes, the mesh has " + std::to_string(mesh.nodeCount()));
     for (std::size_t i = 0; i < mesh.nodeCount(); ++i) {
         if (!(mesh.masses[i] > 0.0) || !std::isfinite(mesh.masses[i]))
             throw DefinitionError("MassSpringTemplate.masses[" + std::to_string(i) + "]",

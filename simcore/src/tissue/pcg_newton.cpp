@@ -15,6 +15,7 @@ struct PcgNewtonSolver::Factor {
     Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt;
     Eigen::SparseMatrix<double> k0;  // rest stiffness over the non-fixed dofs (lower and upper)
     Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>> ic;
+    std::unique_ptr<GridMultigrid> mg;  // only for a mesh with a NodeGrid
     Eigen::VectorXd solve(const Eigen::VectorXd& r) const { return llt.solve(r); }
 };
 
@@ -38,6 +39,18 @@ PcgNewtonSolver::PcgNewtonSolver(const MassSpringTemplate& mesh, const Vec3& gra
     }
     heldMask_ = Eigen::VectorXd::Ones(3 * dofCount_);
     lastX_ = mesh.restPositions;
+    linkDofs_.resize(model_.linkCount());
+    for (std::size_t l = 0; l < linkDofs_.size(); ++l) linkDofs_[l] = {dof_[model_.linkNode(l, 0)], dof_[model_.linkNode(l, 1)]};
+    if (!mesh.grid.empty() && dofCount_ > 0) {
+        factor_->mg = std::make_unique<GridMultigrid>(mesh.grid, dof_, dofCount_, def_.multigrid);
+        factor_->mg->setFineLinks(linkDofs_);
+    }
+}
+
+PcgPreconditioner PcgNewtonSolver::effectivePreconditioner() const
+{
+    if (def_.preconditioner == PcgPreconditioner::Multigrid && !factor_->mg) return PcgPreconditioner::RestCholesky;
+    return def_.preconditioner;
 }
 
 void PcgNewtonSolver::smoothNearHeld(MassSpringState& s) const
@@ -142,6 +155,12 @@ void PcgNewtonSolver::updateConstraints(const MassSpringState& s)
         k.prune(0.0);
         factor_->ic.compute(k);
     }
+    if (effectivePreconditioner() == PcgPreconditioner::Multigrid) {
+        std::vector<std::uint8_t> active(dofCount_, 1);
+        for (int d = 0; d < dofCount_; ++d) active[d] = heldMask_[3 * d] != 0.0;
+        factor_->mg->def() = def_.multigrid;
+        factor_->mg->setOperator(factor_->k0, active);
+    }
     const int c = static_cast<int>(heldDofs_.size());
     if (c == 0) {
         w_.resize(0, 0);
@@ -157,6 +176,11 @@ void PcgNewtonSolver::updateConstraints(const MassSpringState& s)
 
 void PcgNewtonSolver::applyPreconditioner(const Eigen::VectorXd& r, Eigen::VectorXd& z) const
 {
+    if (effectivePreconditioner() == PcgPreconditioner::Multigrid) {
+        factor_->mg->apply(r, z);
+        z.array() *= heldMask_.array();
+        return;
+    }
     if (def_.preconditioner == PcgPreconditioner::IncompleteCholesky) {
         z = factor_->ic.solve(r);
         z.array() *= heldMask_.array();
@@ -173,23 +197,13 @@ void PcgNewtonSolver::applyPreconditioner(const Eigen::VectorXd& r, Eigen::Vecto
 
 void PcgNewtonSolver::applyStiffness(const Eigen::VectorXd& p, Eigen::VectorXd& y) const
 {
-    y.setZero(p.size());
-    for (std::size_t l = 0; l < blocks_.size(); ++l) {
-        const int a = dof_[model_.linkNode(l, 0)], b = dof_[model_.linkNode(l, 1)];
-        if (a < 0 && b < 0) continue;
-        Vec3 d = Vec3::Zero();
-        if (a >= 0) d += p.segment<3>(3 * a);
-        if (b >= 0) d -= p.segment<3>(3 * b);
-        const Vec3 hd = blocks_[l] * d;
-        if (a >= 0) y.segment<3>(3 * a) += hd;
-        if (b >= 0) y.segment<3>(3 * b) -= hd;
-    }
+    linkProduct(linkDofs_, blocks_, p, y);
     y.array() *= heldMask_.array();
 }
 
 void PcgNewtonSolver::residual(const MassSpringState& s, Eigen::VectorXd& r) const
 {
-    std::vector<Vec3> f;
+    std::vector<Vec3>& f = forces_;
     model_.forces(s.positions, s.broken, f, s.externalForces);
     r.resize(3 * dofCount_);
     for (std::size_t a = 0; a < f.size(); ++a)
@@ -201,7 +215,10 @@ void PcgNewtonSolver::iterate(MassSpringState& s)
 {
     if (dofCount_ == 0) return;
     prepare(s);  // no-op unless held nodes moved since the last call
-    Eigen::VectorXd r;
+    // Member workspace: at 10k nodes every temporary vector is a fresh mapping whose page
+    // faults cost as much as a sweep over the links.
+    auto& w = work_;
+    Eigen::VectorXd& r = w.r;
     residual(s, r);
     const double r0 = r.norm();
     if (r0 == 0.0) {
@@ -209,13 +226,18 @@ void PcgNewtonSolver::iterate(MassSpringState& s)
         return;
     }
     model_.linkBlocks(s.positions, s.broken, blocks_);
+    if (effectivePreconditioner() == PcgPreconditioner::Multigrid) factor_->mg->setFineBlocks(blocks_);
 
     // K p = r (K = -df/dx): preconditioned conjugate gradients from p = 0.
-    Eigen::VectorXd p = Eigen::VectorXd::Zero(r.size()), res = r, z, dir, q;
+    Eigen::VectorXd &p = w.p, &res = w.res, &z = w.z, &dir = w.dir, &q = w.q;
+    p.setZero(r.size());
+    res = r;
     applyPreconditioner(res, z);
     dir = z;
     double rz = res.dot(z);
+    lastCg_ = 0;
     for (int k = 0; k < def_.cgIterations; ++k) {
+        ++lastCg_;
         applyStiffness(dir, q);
         const double dq = dir.dot(q);
         if (!(dq > 0.0)) break;
@@ -237,15 +259,15 @@ void PcgNewtonSolver::iterate(MassSpringState& s)
     const double radius = 0.5 * model_.shortestRestLength();
     if (longest > radius) p *= radius / longest;
 
-    const std::vector<Vec3> x0 = s.positions;
+    std::vector<Vec3>& x0 = w.x0;
+    x0 = s.positions;
     double t = 1.0;
     for (int k = 0; k <= def_.lineSearchSteps; ++k, t *= 0.5) {
         for (std::size_t a = 0; a < x0.size(); ++a)
             if (dof_[a] >= 0 && !s.held[a]) s.positions[a] = x0[a] + t * p.segment<3>(3 * dof_[a]);
         if (k == def_.lineSearchSteps) break;
-        Eigen::VectorXd r1;
-        residual(s, r1);
-        if (r1.norm() < r0) break;
+        residual(s, w.r1);
+        if (w.r1.norm() < r0) break;
     }
     lastX_ = s.positions;
 }

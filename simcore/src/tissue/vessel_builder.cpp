@@ -52,6 +52,7 @@ BuiltVessel buildVessel(const VesselDef& d)
     auto& m = out.mesh;
     const int R = d.rings, N = d.nodesPerRing;
     out.layout = VesselLayout{R, N};
+    m.grid = NodeGrid{2, R, N};  // the same numbering as VesselLayout::node
 
     const Vec3 ax = d.axis.normalized();
     // Any vector not parallel to the axis gives the ring's in-plane frame.

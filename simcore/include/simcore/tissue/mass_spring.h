@@ -25,6 +25,18 @@ struct StiffnessLaw {
     std::string name;               // "circumferential", "axial", "shear", "radial", ...
 };
 
+// Optional structured layout of the nodes, for solvers that exploit it (the geometric
+// multigrid preconditioner): node(layer, ring, k) = (layer * rings + ring) * around + k,
+// k periodic around the ring. buildVessel() fills it; empty (all 0) for any other mesh.
+struct NodeGrid {
+    int layers = 0;  // wall layers (hulls), not coarsened
+    int rings = 0;   // along the axis
+    int around = 0;  // per ring, periodic
+    bool empty() const { return layers <= 0 || rings <= 0 || around <= 0; }
+    std::size_t nodeCount() const { return static_cast<std::size_t>(layers) * rings * around; }
+    int node(int layer, int ring, int k) const { return (layer * rings + ring) * around + k; }
+};
+
 // Surface a triangle belongs to, for drawing and collision.
 enum class SurfaceTag : std::uint8_t { Outer, Lumen, CutEnd, ClampedEnd };
 
@@ -45,6 +57,8 @@ struct MassSpringTemplate {
     // Surface (counter-clockwise seen from outside the material)
     std::vector<std::array<std::int32_t, 3>> triangles;
     std::vector<SurfaceTag> triangleTags;
+
+    NodeGrid grid;  // optional; must cover exactly nodeCount() nodes when set
 
     std::size_t nodeCount() const { return restPositions.size(); }
     std::size_t linkCount() const { return links.size(); }

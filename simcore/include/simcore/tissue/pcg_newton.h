@@ -7,6 +7,7 @@
 // Each frame starts with a predictor: the free nodes take the rest-stiffness response
 // W S^-1 du to the held nodes' motion du since the previous frame (O(nodes x held),
 // no solve), then Newton corrects the nonlinearity.
+#include <simcore/tissue/grid_multigrid.h>
 #include <simcore/tissue/node_adjacency.h>
 #include <simcore/tissue/quasi_static.h>
 
@@ -25,12 +26,20 @@ enum class PcgPreconditioner : std::uint8_t {
     // nodes, rebuilt when the held set changes: a fraction of the cost per
     // application; the exact predictor still takes the global rest response.
     IncompleteCholesky,
+    // Geometric multigrid V-cycle on the mesh's NodeGrid (GridMultigrid): Galerkin
+    // coarse levels of the rest stiffness over the free nodes, rebuilt when the held set
+    // changes, and a finest-level smoother on the current tangent; O(nodes) per
+    // application. Meshes without a grid use RestCholesky instead.
+    Multigrid,
 };
 
 struct PcgNewtonDef {
-    PcgPreconditioner preconditioner = PcgPreconditioner::RestCholesky;
-    // 2 measured best in the tracking benchmark: 1 (one preconditioner application
-    // with an exact step length) fits tight budgets more often but converges linearly.
+    // Multigrid measured best at 3k and 10k nodes in the tracking benchmark (one
+    // iteration costs ~1/3 of a Cholesky-preconditioned one there; docs/tissue.md).
+    PcgPreconditioner preconditioner = PcgPreconditioner::Multigrid;
+    // 2: the tests' iteration counts assume it. 1 (one preconditioner application with
+    // an exact step length) fits tight budgets more often (3k nodes, 10 ms: 0.56 % of
+    // delta instead of 2.9 %) but converges linearly (docs/tissue.md).
     int cgIterations = 2;          // conjugate-gradient iterations per Newton iteration at most
     double cgTolerance = 1e-3;     // stop CG when the residual fell by this factor
     int lineSearchSteps = 3;       // halvings when a Newton step raises the residual
@@ -39,6 +48,7 @@ struct PcgNewtonDef {
     // the nodes within localDepth links of a held node, where stiffening concentrates.
     int localSweeps = 0;           // sweeps per prepare()
     int localDepth = 3;            // links from the nearest held node
+    GridMultigridDef multigrid;    // V-cycle settings (preconditioner Multigrid)
 };
 
 class PcgNewtonSolver final : public QuasiStaticSolver {
@@ -51,6 +61,10 @@ public:
     PcgNewtonDef& def() { return def_; }
     // Nonzeros of the Cholesky factor (cost of one preconditioner application).
     long factorNonZeros() const;
+    // The preconditioner in use: Multigrid falls back to RestCholesky without a grid.
+    PcgPreconditioner effectivePreconditioner() const;
+    // Conjugate-gradient iterations of the last iterate() (at most cgIterations).
+    int lastCgIterations() const { return lastCg_; }
     // The predictor measures the held nodes' motion from the positions the solver
     // last left (initially the rest shape); call this when the state was changed
     // behind the solver's back.
@@ -79,6 +93,13 @@ private:
     std::vector<Vec3> lastX_;              // positions when the solver last finished
     NodeAdjacency adj_;
     std::vector<int> nearHeld_;            // free nodes within localDepth links of a held node
+    std::vector<std::array<int, 2>> linkDofs_;  // dof blocks of each link's ends (-1 fixed)
+    int lastCg_ = 0;
+    mutable std::vector<Vec3> forces_;     // residual() workspace
+    struct Work {
+        Eigen::VectorXd r, r1, p, res, z, dir, q;
+        std::vector<Vec3> x0;
+    } work_;
 };
 
 }  // namespace simcore

@@ -1,0 +1,234 @@
+// The geometric multigrid preconditioner (GridMultigrid) on a vessel's rest stiffness:
+// it is a symmetric positive definite linear map, conjugate gradients preconditioned by
+// it need far fewer iterations than with block Jacobi at a fixed tolerance, the
+// solution equals the one preconditioned by the exact sparse Cholesky factor, and
+// newton-pcg with it converges to the same grab equilibrium as with the Cholesky one.
+#include <simcore/definition_error.h>
+#include <simcore/tissue/grid_multigrid.h>
+#include <simcore/tissue/pcg_newton.h>
+#include <simcore/tissue/vessel_builder.h>
+
+#include <Eigen/SparseCholesky>
+#include <QtTest>
+
+#include <functional>
+
+using namespace simcore;
+
+namespace {
+
+const Vec3 kGravity(0, 0, -9810);
+
+// A vessel of 2,880 nodes (48 rings of 30): three levels; 48 rings keep their odd last
+// ring, 30 around is even then odd (15), so every 1-D coarsening case is exercised.
+struct Problem {
+    BuiltVessel vessel;
+    std::vector<int> dof;
+    int dofCount = 0;
+    Eigen::SparseMatrix<double> k0;
+    std::vector<std::uint8_t> active;  // per dof block; 0 on held nodes
+    Eigen::VectorXd b;
+};
+
+Problem makeProblem()
+{
+    VesselDef d = defaultVesselDef();
+    d.rings = 48;
+    d.nodesPerRing = 30;
+    d.clampStart = d.clampEnd = true;
+    Problem p;
+    p.vessel = buildVessel(d);
+    const auto& mesh = p.vessel.mesh;
+    MassSpringState rest = restState(mesh);
+    p.dofCount = freeDofMap(mesh, rest, p.dof);
+    ForceModel model(mesh, kGravity);
+    p.k0 = model.stiffness(rest.positions, rest.broken, p.dof, p.dofCount, true);
+    p.active.assign(p.dofCount, 1);
+    const auto& L = p.vessel.layout;
+    for (int k : {0, 1, 29}) p.active[p.dof[L.node(0, 24, k)]] = 0;
+    // A smooth load plus a rough one, zero on the held blocks.
+    p.b.resize(3 * p.dofCount);
+    for (int i = 0; i < p.b.size(); ++i) p.b[i] = std::sin(0.001 * i) + 0.3 * std::cos(1.7 * i);
+    for (int a = 0; a < p.dofCount; ++a)
+        if (!p.active[a]) p.b.segment<3>(3 * a).setZero();
+    return p;
+}
+
+// The held blocks become identity rows and columns (the system the solver sees).
+Eigen::SparseMatrix<double> masked(const Problem& p)
+{
+    Eigen::SparseMatrix<double> a = p.k0;
+    for (int col = 0; col < a.outerSize(); ++col)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(a, col); it; ++it)
+            if (!p.active[it.row() / 3] || !p.active[col / 3]) it.valueRef() = it.row() == col ? 1.0 : 0.0;
+    a.prune(0.0);
+    return a;
+}
+
+using Preconditioner = std::function<void(const Eigen::VectorXd&, Eigen::VectorXd&)>;
+
+// Plain PCG from x = 0 to ||r|| <= tol ||b||; returns the iterations taken.
+int pcg(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& b, const Preconditioner& m, double tol,
+        Eigen::VectorXd& x, int maxIterations = 20000)
+{
+    x.setZero(b.size());
+    Eigen::VectorXd r = b, z, d, q;
+    m(r, z);
+    d = z;
+    double rz = r.dot(z);
+    for (int k = 1; k <= maxIterations; ++k) {
+        q = a * d;
+        const double alpha = rz / d.dot(q);
+        x += alpha * d;
+        r -= alpha * q;
+        if (r.norm() <= tol * b.norm()) return k;
+        m(r, z);
+        const double rzNew = r.dot(z);
+        d = z + (rzNew / rz) * d;
+        rz = rzNew;
+    }
+    return maxIterations + 1;
+}
+
+}  // namespace
+
+class TstTissueMultigrid : public QObject {
+    Q_OBJECT
+private slots:
+    void hierarchy();
+    void symmetricPositiveDefinite();
+    void fewerIterationsSameSolution();
+    void newtonPcgReachesReference();
+    void refusesBadInput();
+};
+
+void TstTissueMultigrid::hierarchy()
+{
+    const Problem p = makeProblem();
+    GridMultigrid mg(p.vessel.mesh.grid, p.dof, p.dofCount);
+    mg.setOperator(p.k0, p.active);
+    // 2 x 48 x 30 grid (2 x 46 x 30 dof blocks, the end rings clamped), then 2 x 25 x 15
+    // and 2 x 13 x 8 (at most coarsestNodes = 400: factored).
+    const std::vector<int> expected{2 * 46 * 30, 2 * 25 * 15, 2 * 13 * 8};
+    QCOMPARE(mg.levelSizes(), expected);
+}
+
+void TstTissueMultigrid::symmetricPositiveDefinite()
+{
+    const Problem p = makeProblem();
+    GridMultigrid mg(p.vessel.mesh.grid, p.dof, p.dofCount);
+    mg.setOperator(p.k0, p.active);
+    Eigen::VectorXd u(p.b.size()), v(p.b.size()), mu, mv;
+    for (int i = 0; i < u.size(); ++i) {
+        u[i] = std::cos(0.37 * i) * (p.active[i / 3] ? 1.0 : 0.0);
+        v[i] = std::sin(0.011 * i + 0.2) * (p.active[i / 3] ? 1.0 : 0.0);
+    }
+    mg.apply(u, mu);
+    mg.apply(v, mv);
+    const double uv = u.dot(mv), vu = v.dot(mu);
+    qInfo("u.Mv %.15e, v.Mu %.15e", uv, vu);
+    QVERIFY(std::abs(uv - vu) <= 1e-10 * std::sqrt(u.dot(mu) * v.dot(mv)));
+    QVERIFY(u.dot(mu) > 0.0 && v.dot(mv) > 0.0);
+    // Linear: M(2u + v) = 2 Mu + Mv.
+    Eigen::VectorXd w;
+    mg.apply(2.0 * u + v, w);
+    QVERIFY((w - 2.0 * mu - mv).norm() <= 1e-12 * w.norm());
+    for (int a = 0; a < p.dofCount; ++a)
+        if (!p.active[a]) QCOMPARE(mu.segment<3>(3 * a).norm(), 0.0);
+}
+
+void TstTissueMultigrid::fewerIterationsSameSolution()
+{
+    const Problem p = makeProblem();
+    const Eigen::SparseMatrix<double> a = masked(p);
+    const double tol = 1e-8;
+
+    // Block Jacobi (the 3x3 node blocks).
+    std::vector<Eigen::Matrix3d> dinv(p.dofCount);
+    for (int n = 0; n < p.dofCount; ++n) dinv[n] = Eigen::Matrix3d(a.block(3 * n, 3 * n, 3, 3)).inverse();
+    auto jacobi = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) {
+        z.resize(r.size());
+        for (int n = 0; n < p.dofCount; ++n) z.segment<3>(3 * n) = dinv[n] * r.segment<3>(3 * n);
+    };
+    GridMultigrid mg(p.vessel.mesh.grid, p.dof, p.dofCount);
+    mg.setOperator(p.k0, p.active);
+    auto vcycle = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { mg.apply(r, z); };
+    Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt(a);
+    QCOMPARE(llt.info(), Eigen::Success);
+    auto cholesky = [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { z = llt.solve(r); };
+
+    Eigen::VectorXd xj, xm, xc;
+    const int nj = pcg(a, p.b, jacobi, tol, xj), nm = pcg(a, p.b, vcycle, tol, xm), nc = pcg(a, p.b, cholesky, tol, xc);
+    const double errM = (xm - xc).norm() / xc.norm(), errJ = (xj - xc).norm() / xc.norm();
+    qInfo("PCG to %.0e: block Jacobi %d iterations, multigrid %d (%.1fx fewer), Cholesky %d; |x_mg - x_chol| / |x| = %.2e, "
+          "Jacobi %.2e",
+          tol, nj, nm, double(nj) / nm, nc, errM, errJ);
+    // Measured 2026-12-13: block Jacobi 737 iterations, multigrid 38 (19.4x fewer); the
+    // factor grows with the mesh (Jacobi's count grows with the grid's diameter, the
+    // V-cycle's hardly).
+    QVERIFY2(nm * 10 <= nj, qPrintable(QString("multigrid %1 vs Jacobi %2").arg(nm).arg(nj)));
+    QVERIFY(nc <= 2);
+    // Measured 1.3e-10 (the stiffness's condition number amplifies the 1e-8 residual).
+    QVERIFY2(errM < 1e-7, qPrintable(QString("error %1").arg(errM)));
+}
+
+void TstTissueMultigrid::newtonPcgReachesReference()
+{
+    // A grab of 3 outer nodes by 0.1 mm on the same vessel: newton-pcg with either
+    // preconditioner, against newton-direct converged to a relative residual of 1e-10.
+    const Problem p = makeProblem();
+    const auto& mesh = p.vessel.mesh;
+    const auto& L = p.vessel.layout;
+    MassSpringState s0 = restState(mesh);
+    for (int k : {0, 1, 29}) {
+        const int a = L.node(0, 24, k);
+        s0.held[a] = 1;
+        s0.positions[a] += Vec3(0, 0, 0.1);
+    }
+    MassSpringState ref = s0;
+    NewtonSolver direct(mesh, kGravity);
+    QVERIFY(direct.solve(ref, 1e-10, 50) <= 1e-10);
+    auto error = [&](const MassSpringState& s) {
+        double e = 0.0;
+        for (std::size_t i = 0; i < mesh.nodeCount(); ++i) e = std::max(e, (s.positions[i] - ref.positions[i]).norm());
+        return e / 0.1;
+    };
+    double errs[2];
+    for (int c = 0; c < 2; ++c) {
+        PcgNewtonDef def;
+        def.preconditioner = c == 0 ? PcgPreconditioner::RestCholesky : PcgPreconditioner::Multigrid;
+        def.cgIterations = 20;
+        def.cgTolerance = 1e-4;
+        PcgNewtonSolver solver(mesh, kGravity, def);
+        QCOMPARE(solver.effectivePreconditioner(), def.preconditioner);
+        MassSpringState s = s0;
+        solver.step(s, 25);
+        errs[c] = error(s);
+    }
+    qInfo("after 25 Newton iterations: Cholesky %.2e, multigrid %.2e of delta", errs[0], errs[1]);
+    QVERIFY2(errs[0] < 1e-8 && errs[1] < 1e-8, qPrintable(QString("%1 %2").arg(errs[0]).arg(errs[1])));
+}
+
+void TstTissueMultigrid::refusesBadInput()
+{
+    const Problem p = makeProblem();
+    NodeGrid wrong = p.vessel.mesh.grid;
+    wrong.rings -= 1;
+    QVERIFY_THROWS_EXCEPTION(DefinitionError, GridMultigrid(wrong, p.dof, p.dofCount));
+    GridMultigrid mg(p.vessel.mesh.grid, p.dof, p.dofCount);
+    Eigen::VectorXd z;
+    QVERIFY_THROWS_EXCEPTION(DefinitionError, mg.apply(p.b, z));  // no operator yet
+    QVERIFY_THROWS_EXCEPTION(DefinitionError, mg.setOperator(Eigen::SparseMatrix<double>(3, 3), {}));
+    MassSpringTemplate t = p.vessel.mesh;
+    t.grid.around += 1;
+    QVERIFY_THROWS_EXCEPTION(DefinitionError, validate(t));
+    // Without a grid the solver falls back to the Cholesky preconditioner.
+    t.grid = NodeGrid{};
+    PcgNewtonDef def;
+    def.preconditioner = PcgPreconditioner::Multigrid;
+    PcgNewtonSolver solver(t, kGravity, def);
+    QCOMPARE(solver.effectivePreconditioner(), PcgPreconditioner::RestCholesky);
+}
+
+QTEST_GUILESS_MAIN(TstTissueMultigrid)
+#include "tst_tissue_multigrid.moc"
