@@ -100,6 +100,7 @@ private slots:
     void fewerIterationsSameSolution();
     void newtonPcgReachesReference();
     void refusesBadInput();
+    void floatingVesselStillPreconditions();
 };
 
 void TstTissueMultigrid::hierarchy()
@@ -228,6 +229,36 @@ void TstTissueMultigrid::refusesBadInput()
     def.preconditioner = PcgPreconditioner::Multigrid;
     PcgNewtonSolver solver(t, kGravity, def);
     QCOMPARE(solver.effectivePreconditioner(), PcgPreconditioner::RestCholesky);
+}
+
+void TstTissueMultigrid::floatingVesselStillPreconditions()
+{
+    // No clamp and nothing held: the rest stiffness is singular (rigid motions); the
+    // coarsest level is shifted and the V-cycle stays positive, so newton-pcg with the
+    // default preconditioner still holds a grab (the runtime may build such a vessel).
+    VesselDef d = defaultVesselDef();
+    d.rings = 48;
+    d.nodesPerRing = 30;
+    d.clampStart = d.clampEnd = false;
+    const BuiltVessel v = buildVessel(d);
+    MassSpringState rest = restState(v.mesh);
+    std::vector<int> dof;
+    const int n = freeDofMap(v.mesh, rest, dof);
+    ForceModel model(v.mesh, kGravity);
+    GridMultigrid mg(v.mesh.grid, dof, n);
+    mg.setOperator(model.stiffness(rest.positions, rest.broken, dof, n, true), {});
+    Eigen::VectorXd u(3 * n), mu;
+    for (int i = 0; i < u.size(); ++i) u[i] = std::cos(0.37 * i);
+    mg.apply(u, mu);
+    QVERIFY(mu.allFinite() && u.dot(mu) > 0.0);
+    PcgNewtonSolver solver(v.mesh, kGravity);
+    QCOMPARE(solver.effectivePreconditioner(), PcgPreconditioner::Multigrid);
+    MassSpringState s = rest;
+    const int a = v.layout.node(0, 24, 0);
+    s.held[a] = 1;
+    s.positions[a] += Vec3(0, 0, 0.05);
+    solver.step(s, 5);
+    for (const Vec3& x : s.positions) QVERIFY(x.allFinite());
 }
 
 QTEST_GUILESS_MAIN(TstTissueMultigrid)

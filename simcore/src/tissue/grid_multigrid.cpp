@@ -241,8 +241,18 @@ void GridMultigrid::setOperator(const Eigen::SparseMatrix<double>& a, const std:
         lv.lambdaMax = 1.1 * lambda;
     }
     coarsest_->llt.compute(levels_.back().a);
-    if (coarsest_->llt.info() != Eigen::Success)
-        throw DefinitionError("GridMultigrid.setOperator", "coarsest operator is not positive definite");
+    if (coarsest_->llt.info() != Eigen::Success) {
+        // A floating mesh (no clamp, nothing held): rigid motions make the stiffness
+        // singular. Shift the coarsest level like the Cholesky preconditioner does; the
+        // V-cycle stays a symmetric positive definite preconditioner.
+        Eigen::SparseMatrix<double> shifted = levels_.back().a;
+        double diag = 0.0;
+        for (int i = 0; i < shifted.rows(); ++i) diag = std::max(diag, shifted.coeff(i, i));
+        for (int i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) += 1e-2 * diag;
+        coarsest_->llt.compute(shifted);
+        if (coarsest_->llt.info() != Eigen::Success)
+            throw DefinitionError("GridMultigrid.setOperator", "coarsest operator is not positive semi-definite");
+    }
     updateFineDofs();
     if (fineBlocks_ && fineBlocks_->size() == linkDofs_.size()) setFineBlocks(*fineBlocks_);
 }
