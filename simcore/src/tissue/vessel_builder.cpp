@@ -54,7 +54,10 @@ BuiltVessel buildVessel(const VesselDef& d)
     auto& m = out.mesh;
     const int R = d.rings, N = d.nodesPerRing;
     out.layout = VesselLayout{R, N};
-    m.grid = NodeGrid{2, R, N};  // the same numbering as VesselLayout::node
+    // The same numbering as VesselLayout::node. The grid is periodic around a
+    // ring: a sheet's rows do not close, so it gets none (its solver falls back
+    // to the exact factor).
+    if (d.shape == VesselShape::Tube) m.grid = NodeGrid{2, R, N};
 
     const Vec3 ax = d.axis.normalized();
     // Any vector not parallel to the axis gives the ring's in-plane frame.
