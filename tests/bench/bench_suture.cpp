@@ -5,10 +5,13 @@
 //   full: 200-edge thread with its needle; two hard constraints (needle holder
 //     on the needle, forceps on the thread), four soft (through two vessel walls,
 //     draped over the forceps jaw and over a vessel), gravity, contact with both
-//     vessels' surfaces and the jaw, self-contact, knot recognition every step.
+//     vessels' surfaces and the jaw, self-contact, knot recognition on the
+//     KnotSchedule (what a real step does: when the thread has moved).
+//   full-knot-each-step: the same with recognition forced on every step.
 #include "bench_registry.h"
 
 #include <simcore/suture/knot.h>
+#include <simcore/suture/knot_schedule.h>
 #include <simcore/suture/suture.h>
 #include <simcore/tissue/vessel_builder.h>
 
@@ -69,7 +72,7 @@ Row ftl(int edges, int steps)
     });
 }
 
-Row full(int steps, QString* note)
+Row full(int steps, bool knotEveryStep, QString* note)
 {
     using namespace simcore;
     VesselDef left = defaultVesselDef();
@@ -117,23 +120,30 @@ Row full(int steps, QString* note)
     for (int k = 0; k < 200; ++k) s.step(1e-3);
 
     KnotParams kp;
-    int knots = 0;
-    Row r = timeSteps(QStringLiteral("full"), 200, steps, [&](int k) {
+    KnotSchedule schedule(0.25 * kp.contactDistance_mm);
+    int knots = 0, recognitions = 0;
+    Row r = timeSteps(knotEveryStep ? QStringLiteral("full-knot-each-step") : QStringLiteral("full"), 200, steps, [&](int k) {
         const double t = k * 1e-3;
         s.moveNeedle(holder, {Vec3(1.5 + 0.2 * std::sin(3 * t), -0.4, 3.0 + 0.2 * std::cos(2 * t)),
                               Quat(Eigen::AngleAxisd(0.2 * std::sin(t), Vec3::UnitZ()))});
         s.moveHard(forceps, Vec3(-5.0 + 0.2 * std::sin(4 * t), 0.5, 2.5 + 0.1 * std::cos(3 * t)));
         s.step(1e-3);
-        const auto res = recogniseKnot(s.positions(0), Vec3(0, 0, 1), kp);
-        knots += res.throws;
+        if (knotEveryStep || schedule.due(s.positions(0))) {
+            const auto res = recogniseKnot(s.positions(0), Vec3(0, 0, 1), kp);
+            knots += res.throws;
+            ++recognitions;
+        }
     });
     int active = 0;
     for (int c = 0; c < s.constraintCount(); ++c) active += s.constraint(c).active;
-    *note = QStringLiteral("%1 constraints active at the end, %2 pieces, max edge strain %3, knot throws seen %4")
+    *note = QStringLiteral("%1 constraints active at the end, %2 pieces, max edge strain %3, knot throws seen %4, "
+                           "recognitions %5 in %6 steps")
                 .arg(active)
                 .arg(s.pieceCount())
                 .arg(s.maxEdgeStrain(), 0, 'g', 3)
-                .arg(knots);
+                .arg(knots)
+                .arg(recognitions)
+                .arg(steps);
     return r;
 }
 
@@ -142,8 +152,8 @@ int run(const BenchArgs& args)
     int steps = 2000;
     const int i = int(args.args.indexOf(QStringLiteral("--steps")));
     if (i >= 0 && i + 1 < args.args.size()) steps = std::max(100, args.args[i + 1].toInt());
-    QString note;
-    std::vector<Row> rows{ftl(100, steps), ftl(200, steps), full(steps, &note)};
+    QString note, noteEach;
+    std::vector<Row> rows{ftl(100, steps), ftl(200, steps), full(steps, false, &note), full(steps, true, &noteEach)};
     QTextStream out(stdout);
     if (args.json) {
         QJsonArray arr;

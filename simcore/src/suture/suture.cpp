@@ -34,9 +34,12 @@ struct Piece {
     std::vector<Vec3> x, vel, xOld, fwd, start, start2;
     std::vector<std::uint8_t> contact;  // this step's contact pass touched the node
     std::vector<double> rest, arc, baseInvMass, invMass;
-    std::vector<std::uint8_t> pinned;
+    std::vector<std::uint8_t> pinned;     // placed by the kinematic pass (not moved by gravity or contact)
+    std::vector<std::uint8_t> pointNode;  // pinned, yet free in the projection: the edge of a point constraint
+    std::vector<detail::ChainPoint> points;  // this step's point constraints, by edge
     bool needle = false;
     int needleEdges = 0;
+    NeedlePose needlePose;  // kept with the needle nodes: held pose, or the rigid fit
     int nodeCount() const { return int(x.size()); }
     double length() const { return arc.back(); }
     int edgeAt(double s) const
@@ -79,10 +82,17 @@ struct Suture::Impl {
     std::vector<std::uint8_t> nearPierce;              // scratch, per node of the piece in contact
     std::vector<std::array<Vec3, 2>> edgeBoxes;        // swept box of each hashed edge
     std::vector<std::int32_t> edgeStamp;               // pair de-duplication (items repeat over cells)
+    std::vector<std::array<std::int32_t, 4>> selfPairs; // (piece, edge, piece, edge) candidates of the Verlet list
+    std::vector<std::vector<Vec3>> selfLo, selfHi;     // per node: box of the list's build (swept, grown by the margin)
     std::vector<std::vector<std::uint32_t>> triStamp;  // per surface, per triangle
     std::uint32_t stampClock = 0;
     std::vector<std::vector<Vec3>> triSnapshot;        // surface positions at the last hash build
     std::vector<double> triMargin;                     // mm, growth of the hashed triangle boxes
+    std::vector<int> scratchList, scratchHards;        // step scratch (no allocation once warm)
+    std::vector<Vec3> scratchPts;
+    std::vector<double> scratchCum;
+    std::vector<std::uint8_t> scratchInStretch;
+    std::vector<std::array<Vec3, 2>> triBox;           // per surface: box of its hashed (grown) triangles
 
     // ---------------------------------------------------------------- geometry
     Vec3 posed(const NeedlePose& p, int k) const { return p.position + p.orientation * needleLocal[k]; }
@@ -103,7 +113,7 @@ struct Suture::Impl {
 
     // The needle stays rigid: its nodes are refitted about the swage (pinned
     // Kabsch), so the swage and the thread behind it keep their place.
-    void rigidifyNeedle(Piece& pc)
+    void rigidifyNeedle(Piece& pc, bool apply = true)
     {
         if (!pc.needle) return;
         const int sw = pc.needleEdges;
@@ -114,7 +124,10 @@ struct Suture::Impl {
         const Eigen::Matrix3d u = svd.matrixU();
         if ((v * u.transpose()).determinant() < 0) v.col(2) *= -1.0;
         const Eigen::Matrix3d r = v * u.transpose();
-        for (int k = 0; k < sw; ++k) pc.x[k] = pc.x[sw] + r * (needleLocal[k] - needleLocal[sw]);
+        pc.needlePose.orientation = Quat(r).normalized();
+        pc.needlePose.position = pc.x[sw] - r * needleLocal[sw];
+        if (apply)
+            for (int k = 0; k < sw; ++k) pc.x[k] = pc.x[sw] + r * (needleLocal[k] - needleLocal[sw]);
     }
 
     bool needleHeld(int piece) const
@@ -169,7 +182,8 @@ struct Suture::Impl {
     bool resolve(int p)
     {
         Piece& pc = pieces[p];
-        std::vector<int> list;
+        auto& list = scratchList;
+        list.clear();
         for (int id = 0; id < int(cons.size()); ++id) {
             auto& c = cons[id];
             if (!c.active || c.piece != p) continue;
@@ -192,7 +206,8 @@ struct Suture::Impl {
         auto S = [&](int k) -> double& { return cons[list[k]].s; };
         auto D = [&](int k) { return (cons[list[k + 1]].point - cons[list[k]].point).norm(); };
         auto hard = [&](int k) { return cons[list[k]].kind == ConstraintKind::Hard; };
-        std::vector<int> hards;
+        auto& hards = scratchHards;
+        hards.clear();
         for (int k = 0; k < n; ++k)
             if (hard(k)) hards.push_back(k);
         const double len = pc.length();
@@ -309,8 +324,10 @@ struct Suture::Impl {
 
     void placeStretch(Piece& pc, const Stretch& st)
     {
-        std::vector<Vec3> pts;
-        std::vector<double> cum{0.0};
+        auto& pts = scratchPts;
+        auto& cum = scratchCum;
+        pts.clear();
+        cum.assign(1, 0.0);
         for (int id : st.ids) pts.push_back(cons[id].point);
         for (std::size_t k = 1; k < pts.size(); ++k) cum.push_back(cum.back() + (pts[k] - pts[k - 1]).norm());
         const double s0 = cons[st.ids.front()].s, s1 = cons[st.ids.back()].s;
@@ -346,11 +363,16 @@ struct Suture::Impl {
         const int n = pc.nodeCount();
         pc.xOld = pc.x;
         pc.pinned.assign(n, 0);
+        pc.pointNode.assign(n, 0);
+        pc.points.clear();
         for (const auto& c : cons)
-            if (c.active && c.onNeedle && c.piece == p)
+            if (c.active && c.onNeedle && c.piece == p) {
                 for (int k = 0; k <= pc.needleEdges; ++k) pc.x[k] = posed(c.needlePose, k), pc.pinned[k] = 1;
+                pc.needlePose = c.needlePose;
+            }
         for (const auto& st : stretches[p]) placeStretch(pc, st);
-        std::vector<std::uint8_t> inStretch(cons.size(), 0);
+        auto& inStretch = scratchInStretch;
+        inStretch.assign(cons.size(), 0);
         for (const auto& st : stretches[p])
             for (int id : st.ids) inStretch[id] = 1;
         for (int id = 0; id < int(cons.size()); ++id) {
@@ -366,7 +388,8 @@ struct Suture::Impl {
                 pc.x[e] = pc.x[e + 1] + l * unitOr(c.point - pc.x[e + 1], pc.x[e] - pc.x[e + 1]);
             } else {
                 Vec3 u;
-                if (c.kind == ConstraintKind::Hard && c.direction.squaredNorm() > 0) {
+                const bool clamped = c.kind == ConstraintKind::Hard && c.direction.squaredNorm() > 0;
+                if (clamped) {
                     u = c.direction.normalized();
                     if (u.dot(pc.x[e + 1] - pc.x[e]) < 0) u = -u;
                 } else {
@@ -376,9 +399,20 @@ struct Suture::Impl {
                 }
                 pc.x[e] = c.point - f * l * u;
                 pc.x[e + 1] = c.point + (1.0 - f) * l * u;
+                // The edge leads the propagation from where it was placed, but in
+                // the length projection a soft constraint holds only its point:
+                // the thread turns about it. So the projection is feasible
+                // whenever the spans the 1D pass left are (pinning both end
+                // nodes of two such edges can demand more than the thread
+                // between them has). A forceps jaw clamps its edge.
+                if (c.kind != ConstraintKind::Hard) {
+                    pc.points.push_back({e, f, c.point});
+                    pc.pointNode[e] = pc.pointNode[e + 1] = 1;
+                }
             }
             pc.pinned[e] = pc.pinned[e + 1] = 1;
         }
+        std::sort(pc.points.begin(), pc.points.end(), [](const auto& a, const auto& b) { return a.edge < b.edge; });
         bool any = false;
         for (int i = 0; i < n; ++i) any |= pc.pinned[i] != 0;
         if (!any) return;
@@ -413,7 +447,7 @@ struct Suture::Impl {
         }
         if (twoSided) {
             setInvMass(pc);
-            detail::projectChainLengths(pc.x, pc.rest, pc.invMass, 0, n - 1, work);
+            detail::projectChainLengths(pc.x, pc.rest, pc.invMass, 0, n - 1, work, pc.points);
         }
         if (!needleHeld(p)) rigidifyNeedle(pc);
     }
@@ -421,7 +455,8 @@ struct Suture::Impl {
     void setInvMass(Piece& pc)
     {
         pc.invMass.resize(pc.x.size());
-        for (std::size_t i = 0; i < pc.x.size(); ++i) pc.invMass[i] = pc.pinned[i] ? 0.0 : pc.baseInvMass[i];
+        for (std::size_t i = 0; i < pc.x.size(); ++i)
+            pc.invMass[i] = pc.pinned[i] && !pc.pointNode[i] ? 0.0 : pc.baseInvMass[i];
     }
 
     void markNearPierce(int p, int surface)
@@ -516,6 +551,7 @@ struct Suture::Impl {
             const auto& P = *ref.positions;
             const auto& T = *ref.triangles;
             const auto& hash = triHash[sidx];
+            const auto& box = triBox[sidx];
             for (int p = 0; p < int(pieces.size()); ++p) {
                 auto& pc = pieces[p];
                 markNearPierce(p, sidx);
@@ -523,6 +559,8 @@ struct Suture::Impl {
                     if (pc.pinned[i] || nearPierce[i]) continue;
                     const Vec3 ext = Vec3::Constant(r);
                     const Vec3 lo = pc.xOld[i].cwiseMin(pc.x[i]) - ext, hi = pc.xOld[i].cwiseMax(pc.x[i]) + ext;
+                    // Most of the thread is nowhere near a given vessel.
+                    if ((lo.array() > box[1].array()).any() || (hi.array() < box[0].array()).any()) continue;
                     ++stampClock;
                     hash.query(lo, hi, [&](std::int32_t t) {
                         if (triStamp[sidx][t] == stampClock) return;
@@ -544,6 +582,7 @@ struct Suture::Impl {
         triStamp.resize(surfaces.size());
         triSnapshot.resize(surfaces.size());
         triMargin.resize(surfaces.size(), 0.0);
+        triBox.resize(surfaces.size(), {Vec3::Zero(), Vec3::Zero()});
         for (int sidx = 0; sidx < int(surfaces.size()); ++sidx) {
             const auto& ref = surfaces[sidx];
             if (!ref.collide || !ref.positions || !ref.triangles) continue;
@@ -565,11 +604,14 @@ struct Suture::Impl {
             triHash[sidx].reset(cell, 2 * T.size());
             triStamp[sidx].assign(T.size(), 0);
             snap = P;
+            Vec3 slo = Vec3::Constant(1e300), shi = Vec3::Constant(-1e300);
             for (int t = 0; t < int(T.size()); ++t) {
                 const Vec3 lo = P[T[t][0]].cwiseMin(P[T[t][1]]).cwiseMin(P[T[t][2]]);
                 const Vec3 hi = P[T[t][0]].cwiseMax(P[T[t][1]]).cwiseMax(P[T[t][2]]);
                 triHash[sidx].insert(t, lo - pad, hi + pad);
+                slo = slo.cwiseMin(lo - pad), shi = shi.cwiseMax(hi + pad);
             }
+            triBox[sidx] = {slo, shi};
         }
     }
 
@@ -578,7 +620,30 @@ struct Suture::Impl {
     // whose separating direction at the previous step has reversed has passed
     // through each other within the step: it is pushed back along the old
     // direction, not the new one.
-    void selfContacts()
+    //
+    // Broad phase: a Verlet list. The candidate pairs are the edges whose boxes,
+    // grown by the margin, overlap at the last build; while no node has moved
+    // further than the margin from where it was then, every pair that can come
+    // within a diameter (now or at the previous step) is in the list, so the
+    // hash is rebuilt only when the thread has moved that far, not in every
+    // contact pass of every step.
+    bool selfListValid() const
+    {
+        if (selfLo.size() != pieces.size()) return false;
+        for (std::size_t p = 0; p < pieces.size(); ++p) {
+            const auto& pc = pieces[p];
+            const auto& lo = selfLo[p];
+            const auto& hi = selfHi[p];
+            if (lo.size() != pc.x.size()) return false;
+            for (std::size_t i = 0; i < lo.size(); ++i) {
+                const Vec3 a = pc.x[i].cwiseMin(pc.xOld[i]), b = pc.x[i].cwiseMax(pc.xOld[i]);
+                if ((a.array() < lo[i].array()).any() || (b.array() > hi[i].array()).any()) return false;
+            }
+        }
+        return true;
+    }
+
+    void buildSelfList()
     {
         const double dia = def.diameter_mm;
         double maxEdge = 0.0;
@@ -587,24 +652,36 @@ struct Suture::Impl {
             total += pc.rest.size();
             for (double l : pc.rest) maxEdge = std::max(maxEdge, l);
         }
-        edgeHash.reset(maxEdge + dia, 2 * total);
+        const double margin = dia;
+        const Vec3 grow = Vec3::Constant(margin), pad = Vec3::Constant(0.5 * dia);
+        edgeHash.reset(maxEdge + dia + 2.0 * margin, 2 * total);
         edgeIds.clear();
         edgeBoxes.clear();
-        const Vec3 pad = Vec3::Constant(0.5 * dia);
+        selfLo.resize(pieces.size());
+        selfHi.resize(pieces.size());
         for (int p = 0; p < int(pieces.size()); ++p) {
             const auto& pc = pieces[p];
+            auto& lo = selfLo[p];
+            auto& hi = selfHi[p];
+            lo.resize(pc.x.size());
+            hi.resize(pc.x.size());
+            // Each node's box: where it is and was, grown by the margin.
+            for (std::size_t i = 0; i < pc.x.size(); ++i) {
+                lo[i] = pc.x[i].cwiseMin(pc.xOld[i]) - grow;
+                hi[i] = pc.x[i].cwiseMax(pc.xOld[i]) + grow;
+            }
             for (int e = 0; e < int(pc.rest.size()); ++e) {
-                const Vec3 lo = pc.x[e].cwiseMin(pc.x[e + 1]).cwiseMin(pc.xOld[e]).cwiseMin(pc.xOld[e + 1]) - pad;
-                const Vec3 hi = pc.x[e].cwiseMax(pc.x[e + 1]).cwiseMax(pc.xOld[e]).cwiseMax(pc.xOld[e + 1]) + pad;
-                edgeHash.insert(std::int32_t(edgeIds.size()), lo, hi);
+                const Vec3 blo = lo[e].cwiseMin(lo[e + 1]) - pad, bhi = hi[e].cwiseMax(hi[e + 1]) + pad;
+                edgeHash.insert(std::int32_t(edgeIds.size()), blo, bhi);
                 edgeIds.push_back({p, e});
-                edgeBoxes.push_back({lo, hi});
+                edgeBoxes.push_back({blo, bhi});
             }
         }
         edgeStamp.assign(edgeIds.size(), -1);
+        selfPairs.clear();
         for (int id = 0; id < int(edgeIds.size()); ++id) {
             const auto [p, e] = edgeIds[id];
-            Piece& pa = pieces[p];
+            const Piece& pa = pieces[p];
             edgeHash.query(edgeBoxes[id][0], edgeBoxes[id][1], [&](std::int32_t other) {
                 if (other <= id || edgeStamp[other] == id) return;
                 edgeStamp[other] = id;
@@ -614,9 +691,26 @@ struct Suture::Impl {
                 const auto [q, f] = edgeIds[other];
                 if (q == p && std::abs(f - e) < 2) return;
                 if (q == p && pa.needle && e < pa.needleEdges && f < pa.needleEdges) return;
-                Piece& pb = pieces[q];
-                edgePair(pa, e, pb, f, dia);
+                selfPairs.push_back({p, e, q, f});
             });
+        }
+    }
+
+    void selfContacts()
+    {
+        if (!selfListValid()) buildSelfList();
+        const double dia = def.diameter_mm;
+        const Vec3 pad = Vec3::Constant(0.5 * dia);
+        for (const auto& [p, e, q, f] : selfPairs) {
+            Piece& pa = pieces[p];
+            Piece& pb = pieces[q];
+            // Swept boxes (previous and current end points) must meet.
+            const Vec3 loA = pa.x[e].cwiseMin(pa.x[e + 1]).cwiseMin(pa.xOld[e]).cwiseMin(pa.xOld[e + 1]) - pad;
+            const Vec3 hiA = pa.x[e].cwiseMax(pa.x[e + 1]).cwiseMax(pa.xOld[e]).cwiseMax(pa.xOld[e + 1]) + pad;
+            const Vec3 loB = pb.x[f].cwiseMin(pb.x[f + 1]).cwiseMin(pb.xOld[f]).cwiseMin(pb.xOld[f + 1]) - pad;
+            const Vec3 hiB = pb.x[f].cwiseMax(pb.x[f + 1]).cwiseMax(pb.xOld[f]).cwiseMax(pb.xOld[f + 1]) + pad;
+            if ((loB.array() > hiA.array()).any() || (loA.array() > hiB.array()).any()) continue;
+            edgePair(pa, e, pb, f, dia);
         }
     }
 
@@ -679,8 +773,46 @@ struct Suture::Impl {
             if (weighContacts)
                 for (int i = 0; i < pc.nodeCount(); ++i)
                     if (pc.contact[i]) pc.invMass[i] *= factor;
-            detail::projectChainLengths(pc.x, pc.rest, pc.invMass, 0, pc.nodeCount() - 1, work);
+            detail::projectChainLengths(pc.x, pc.rest, pc.invMass, 0, pc.nodeCount() - 1, work, pc.points);
             if (!needleHeld(p)) rigidifyNeedle(pc);
+        }
+    }
+
+    // Gauss-Seidel sweeps over the edge lengths and point constraints (PBD
+    // style): not exact, only brings the chain close for the exact projection.
+    void relaxAll(bool weighContacts, int sweeps = 2)
+    {
+        for (auto& pc : pieces) {
+            setInvMass(pc);
+            if (weighContacts)
+                for (int i = 0; i < pc.nodeCount(); ++i)
+                    if (pc.contact[i]) pc.invMass[i] *= kContactInvMassFactor;
+            const int m = int(pc.rest.size());
+            auto edge = [&](int e) {
+                const double wa = pc.invMass[e], wb = pc.invMass[e + 1];
+                if (wa + wb <= 0) return;
+                const Vec3 dv = pc.x[e + 1] - pc.x[e];
+                const double len = dv.norm();
+                if (len < 1e-300) return;
+                const Vec3 corr = ((len - pc.rest[e]) / ((wa + wb) * len)) * dv;
+                pc.x[e] += wa * corr;
+                pc.x[e + 1] -= wb * corr;
+            };
+            auto point = [&](const detail::ChainPoint& pt) {
+                const int e = pt.edge;
+                const double wa = pc.invMass[e] * (1.0 - pt.f), wb = pc.invMass[e + 1] * pt.f;
+                const double den = wa * (1.0 - pt.f) + wb * pt.f;
+                if (den <= 0) return;
+                const Vec3 c = (1.0 - pt.f) * pc.x[e] + pt.f * pc.x[e + 1] - pt.target;
+                pc.x[e] -= (wa / den) * c;
+                pc.x[e + 1] -= (wb / den) * c;
+            };
+            for (int sw = 0; sw < sweeps; ++sw) {
+                for (int e = 0; e < m; ++e) edge(e);
+                for (const auto& pt : pc.points) point(pt);
+                for (int e = m - 1; e >= 0; --e) edge(e);
+                for (const auto& pt : pc.points) point(pt);
+            }
         }
     }
 
@@ -702,6 +834,12 @@ struct Suture::Impl {
                 if (!pc.pinned[i]) pc.x[i] += keep * pc.vel[i] + g;
         }
         if (!surfaces.empty()) buildTriangleHashes();
+        // Between contact passes the lengths are only relaxed (Gauss-Seidel, a
+        // few O(n) sweeps); the exact projection runs once, at the end, from a
+        // nearly feasible state where Newton converges in a few iterations.
+        // (Exact projections between the passes cost five times as much, and
+        // from a contact pass's large local push Newton's linearisation of a
+        // nearly taut run next to heavy contact nodes stalls.)
         for (int it = 0; it < def.contactIterations; ++it) {
             projectAll(it > 0);
             if (!anyContact()) break;
@@ -789,6 +927,7 @@ Suture::Suture(const SutureDef& def, const Vec3& swage, const Vec3& direction, c
     Piece pc;
     pc.needle = true;
     pc.needleEdges = nn;
+    pc.needlePose = pose;
     for (int k = 0; k <= nn; ++k) pc.x.push_back(d->posed(pose, k));
     const int nt = std::max(1, int(std::lround(def.length_mm / def.segmentLength_mm)));
     const double seg = def.length_mm / nt;
@@ -802,6 +941,7 @@ Suture::Suture(const SutureDef& def, const Vec3& swage, const Vec3& direction, c
     pc.baseInvMass.assign(pc.x.size(), 1.0 / threadNode);
     pc.vel.assign(pc.x.size(), Vec3::Zero());
     pc.pinned.assign(pc.x.size(), 0);
+    pc.pointNode.assign(pc.x.size(), 0);
     d->rebuildArc(pc);
     d->pieces.push_back(std::move(pc));
     d->stretches.resize(1);
@@ -820,6 +960,12 @@ bool Suture::hasNeedle(int piece) const { return d->pieces.at(piece).needle; }
 int Suture::needleEdgeCount(int piece) const { return d->pieces.at(piece).needle ? d->pieces.at(piece).needleEdges : 0; }
 double Suture::swageArc(int piece) const { return d->pieces.at(piece).swageArc(); }
 Vec3 Suture::pointAt(int piece, double s) const { return d->pointAt(d->pieces.at(piece), s); }
+NeedlePose Suture::needlePose(int piece) const
+{
+    const auto& pc = d->pieces.at(piece);
+    if (!pc.needle) throw DefinitionError("Suture.needlePose", "piece " + std::to_string(piece) + " has no needle");
+    return pc.needlePose;
+}
 
 void Suture::setPositions(int piece, const std::vector<Vec3>& x)
 {
@@ -834,6 +980,7 @@ void Suture::setPositions(int piece, const std::vector<Vec3>& x)
     }
     pc.x = x;
     pc.vel.assign(x.size(), Vec3::Zero());
+    d->rigidifyNeedle(pc, false);
 }
 
 namespace {

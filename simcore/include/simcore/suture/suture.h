@@ -119,6 +119,10 @@ public:
     bool hasNeedle(int piece) const;
     int needleEdgeCount(int piece) const;                    // rigid edges at the piece's start (0 without needle)
     double swageArc(int piece) const;                        // mm, s of the needle's swage (0 without needle)
+    // Pose of the rigid needle on `piece` (the needle holder's pose while it is
+    // held, else the fit the chain keeps it rigid with). DefinitionError for a
+    // piece without the needle.
+    NeedlePose needlePose(int piece) const;
     Vec3 pointAt(int piece, double s) const;                 // mm
     // Replace a piece's shape (edge lengths must match to 1e-9 relative, else
     // DefinitionError); velocities reset. For scripted set-ups and tests.
