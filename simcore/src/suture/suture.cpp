@@ -34,9 +34,7 @@ struct Piece {
     std::vector<Vec3> x, vel, xOld, fwd, start, start2;
     std::vector<std::uint8_t> contact;  // this step's contact pass touched the node
     std::vector<double> rest, arc, baseInvMass, invMass;
-    std::vector<std::uint8_t> pinned;     // placed by the kinematic pass (not moved by gravity or contact)
-    std::vector<std::uint8_t> pointNode;  // pinned, yet free in the projection: the edge of a point constraint
-    std::vector<detail::ChainPoint> points;  // this step's point constraints, by edge
+    std::vector<std::uint8_t> pinned;
     bool needle = false;
     int needleEdges = 0;
     NeedlePose needlePose;  // kept with the needle nodes: held pose, or the rigid fit
@@ -363,8 +361,6 @@ struct Suture::Impl {
         const int n = pc.nodeCount();
         pc.xOld = pc.x;
         pc.pinned.assign(n, 0);
-        pc.pointNode.assign(n, 0);
-        pc.points.clear();
         for (const auto& c : cons)
             if (c.active && c.onNeedle && c.piece == p) {
                 for (int k = 0; k <= pc.needleEdges; ++k) pc.x[k] = posed(c.needlePose, k), pc.pinned[k] = 1;
@@ -388,8 +384,7 @@ struct Suture::Impl {
                 pc.x[e] = pc.x[e + 1] + l * unitOr(c.point - pc.x[e + 1], pc.x[e] - pc.x[e + 1]);
             } else {
                 Vec3 u;
-                const bool clamped = c.kind == ConstraintKind::Hard && c.direction.squaredNorm() > 0;
-                if (clamped) {
+                if (c.kind == ConstraintKind::Hard && c.direction.squaredNorm() > 0) {
                     u = c.direction.normalized();
                     if (u.dot(pc.x[e + 1] - pc.x[e]) < 0) u = -u;
                 } else {
@@ -399,20 +394,9 @@ struct Suture::Impl {
                 }
                 pc.x[e] = c.point - f * l * u;
                 pc.x[e + 1] = c.point + (1.0 - f) * l * u;
-                // The edge leads the propagation from where it was placed, but in
-                // the length projection a soft constraint holds only its point:
-                // the thread turns about it. So the projection is feasible
-                // whenever the spans the 1D pass left are (pinning both end
-                // nodes of two such edges can demand more than the thread
-                // between them has). A forceps jaw clamps its edge.
-                if (c.kind != ConstraintKind::Hard) {
-                    pc.points.push_back({e, f, c.point});
-                    pc.pointNode[e] = pc.pointNode[e + 1] = 1;
-                }
             }
             pc.pinned[e] = pc.pinned[e + 1] = 1;
         }
-        std::sort(pc.points.begin(), pc.points.end(), [](const auto& a, const auto& b) { return a.edge < b.edge; });
         bool any = false;
         for (int i = 0; i < n; ++i) any |= pc.pinned[i] != 0;
         if (!any) return;
@@ -447,7 +431,7 @@ struct Suture::Impl {
         }
         if (twoSided) {
             setInvMass(pc);
-            detail::projectChainLengths(pc.x, pc.rest, pc.invMass, 0, n - 1, work, pc.points);
+            detail::projectChainLengths(pc.x, pc.rest, pc.invMass, 0, n - 1, work);
         }
         if (!needleHeld(p)) rigidifyNeedle(pc);
     }
@@ -455,8 +439,7 @@ struct Suture::Impl {
     void setInvMass(Piece& pc)
     {
         pc.invMass.resize(pc.x.size());
-        for (std::size_t i = 0; i < pc.x.size(); ++i)
-            pc.invMass[i] = pc.pinned[i] && !pc.pointNode[i] ? 0.0 : pc.baseInvMass[i];
+        for (std::size_t i = 0; i < pc.x.size(); ++i) pc.invMass[i] = pc.pinned[i] ? 0.0 : pc.baseInvMass[i];
     }
 
     void markNearPierce(int p, int surface)
@@ -773,46 +756,8 @@ struct Suture::Impl {
             if (weighContacts)
                 for (int i = 0; i < pc.nodeCount(); ++i)
                     if (pc.contact[i]) pc.invMass[i] *= factor;
-            detail::projectChainLengths(pc.x, pc.rest, pc.invMass, 0, pc.nodeCount() - 1, work, pc.points);
+            detail::projectChainLengths(pc.x, pc.rest, pc.invMass, 0, pc.nodeCount() - 1, work);
             if (!needleHeld(p)) rigidifyNeedle(pc);
-        }
-    }
-
-    // Gauss-Seidel sweeps over the edge lengths and point constraints (PBD
-    // style): not exact, only brings the chain close for the exact projection.
-    void relaxAll(bool weighContacts, int sweeps = 2)
-    {
-        for (auto& pc : pieces) {
-            setInvMass(pc);
-            if (weighContacts)
-                for (int i = 0; i < pc.nodeCount(); ++i)
-                    if (pc.contact[i]) pc.invMass[i] *= kContactInvMassFactor;
-            const int m = int(pc.rest.size());
-            auto edge = [&](int e) {
-                const double wa = pc.invMass[e], wb = pc.invMass[e + 1];
-                if (wa + wb <= 0) return;
-                const Vec3 dv = pc.x[e + 1] - pc.x[e];
-                const double len = dv.norm();
-                if (len < 1e-300) return;
-                const Vec3 corr = ((len - pc.rest[e]) / ((wa + wb) * len)) * dv;
-                pc.x[e] += wa * corr;
-                pc.x[e + 1] -= wb * corr;
-            };
-            auto point = [&](const detail::ChainPoint& pt) {
-                const int e = pt.edge;
-                const double wa = pc.invMass[e] * (1.0 - pt.f), wb = pc.invMass[e + 1] * pt.f;
-                const double den = wa * (1.0 - pt.f) + wb * pt.f;
-                if (den <= 0) return;
-                const Vec3 c = (1.0 - pt.f) * pc.x[e] + pt.f * pc.x[e + 1] - pt.target;
-                pc.x[e] -= (wa / den) * c;
-                pc.x[e + 1] -= (wb / den) * c;
-            };
-            for (int sw = 0; sw < sweeps; ++sw) {
-                for (int e = 0; e < m; ++e) edge(e);
-                for (const auto& pt : pc.points) point(pt);
-                for (int e = m - 1; e >= 0; --e) edge(e);
-                for (const auto& pt : pc.points) point(pt);
-            }
         }
     }
 
@@ -941,7 +886,6 @@ Suture::Suture(const SutureDef& def, const Vec3& swage, const Vec3& direction, c
     pc.baseInvMass.assign(pc.x.size(), 1.0 / threadNode);
     pc.vel.assign(pc.x.size(), Vec3::Zero());
     pc.pinned.assign(pc.x.size(), 0);
-    pc.pointNode.assign(pc.x.size(), 0);
     d->rebuildArc(pc);
     d->pieces.push_back(std::move(pc));
     d->stretches.resize(1);
