@@ -34,9 +34,4 @@ struct ThreadTarget {
 
 ThreadTarget threadTarget(const Hand& hand, const InstrumentState& st, const SutureOutput& suture);
 
-// Recovers the rigid needle's pose from its polygon (tip first), the inverse of
-// placing the needle's local arc: least-squares rotation of the local arc onto
-// the points.
-NeedlePose needlePoseFromPolygon(const SutureDef& def, const std::vector<Vec3>& piece0, int needleEdges);
-
 }  // namespace simcore

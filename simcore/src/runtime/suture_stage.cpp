@@ -75,7 +75,7 @@ void SutureStage::reset()
 
 NeedlePose SutureStage::currentNeedlePose() const
 {
-    return needlePoseFromPolygon(def_.suture, suture_.positions(0), suture_.needleEdgeCount(0));
+    return suture_.needlePose(0);
 }
 
 void SutureStage::updateEnvironment(const StepContext& ctx)
