@@ -4,3 +4,4 @@ microsim_add_test(tst_suture_constraints SOURCES tst_suture_constraints.cpp LIBS
 microsim_add_test(tst_knot SOURCES tst_knot.cpp LIBS simcore LABEL simcore)
 microsim_add_test(tst_suture_gravity SOURCES tst_suture_gravity.cpp LIBS simcore LABEL simcore)
 microsim_add_test(tst_suture_tissue SOURCES tst_suture_tissue.cpp LIBS simcore LABEL simcore)
+microsim_add_test(tst_suture_knot_schedule SOURCES tst_suture_knot_schedule.cpp LIBS simcore LABEL simcore)

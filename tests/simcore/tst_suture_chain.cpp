@@ -21,6 +21,7 @@ private slots:
     void needleIsThreeEighthsCircle();
     void freeEndFollowsTheLeader();
     void inextensibleUnderRandomMotion();
+    void needlePoseMatchesPolygon();
 };
 
 void TstSutureChain::definitionDefaults()
@@ -146,6 +147,55 @@ void TstSutureChain::inextensibleUnderRandomMotion()
             QVERIFY((s.pointAt(0, s.constraint(b).s) - pb).norm() < 1e-9);
         }
     }
+}
+
+void TstSutureChain::needlePoseMatchesPolygon()
+{
+    // The pose maps the needle's local arc (centre at the origin, tip at
+    // (R, 0, 0), node k at angle 2 pi arcFraction k / edges) onto the needle
+    // nodes: at the start, after falling free (the rigid fit) and while held
+    // (the holder's pose itself).
+    const SutureDef def;
+    Suture s(def, {0, 0, 0}, {1, 0, 0}, {0, 1, 0});
+    const double R = needleRadius(def);
+    const double theta = 2.0 * std::numbers::pi * def.needleArcFraction;
+    auto worst = [&]() {
+        const NeedlePose pose = s.needlePose(0);
+        const auto& x = s.positions(0);
+        double e = 0.0;
+        for (int k = 0; k <= def.needleEdges; ++k) {
+            const double phi = theta * k / def.needleEdges;
+            const Vec3 local(R * std::cos(phi), R * std::sin(phi), 0.0);
+            e = std::max(e, (pose.position + pose.orientation * local - x[k]).norm());
+        }
+        return e;
+    };
+    QVERIFY(worst() < 1e-12);
+    const double sa = s.swageArc(0) + 6.0;
+    s.grasp(0, sa, s.pointAt(0, sa));
+    for (int k = 0; k < 100; ++k) s.step(1e-3);  // the needle swings down under gravity
+    QVERIFY(s.positions(0)[0].z() < -0.5);
+    QVERIFY(worst() < 1e-9);
+    // The holder takes the needle where it hangs and turns it a little.
+    const NeedlePose now = s.needlePose(0);
+    const NeedlePose held{now.position + Vec3(0.05, 0.0, 0.05),
+                          Quat(Eigen::AngleAxisd(0.05, Vec3(1, 2, 3).normalized())) * now.orientation};
+    s.graspNeedle(held);
+    s.step(1e-3);
+    QCOMPARE(s.pieceCount(), 1);
+    QVERIFY((s.needlePose(0).position - held.position).norm() < 1e-12);
+    QVERIFY(s.needlePose(0).orientation.angularDistance(held.orientation) < 1e-12);
+    QVERIFY(worst() < 1e-9);
+    // A piece without the needle has no needle pose.
+    Suture t(def);
+    const double ta = t.swageArc(0) + 5.0, tb = ta + 10.0;
+    t.grasp(0, ta, t.pointAt(0, ta));
+    const int b = t.grasp(0, tb, t.pointAt(0, tb));
+    t.moveHard(b, t.constraint(b).point + Vec3(3.0, 0, 0));  // 30 % strain: breaks
+    t.step(1e-3);
+    QCOMPARE(t.pieceCount(), 2);
+    QVERIFY(t.hasNeedle(0) && !t.hasNeedle(1));
+    QVERIFY_THROWS_EXCEPTION(DefinitionError, t.needlePose(1));
 }
 
 QTEST_GUILESS_MAIN(TstSutureChain)
