@@ -91,6 +91,13 @@ struct Suture::Impl {
     std::vector<double> scratchCum;
     std::vector<std::uint8_t> scratchInStretch;
     std::vector<std::array<Vec3, 2>> triBox;           // per surface: box of its hashed (grown) triangles
+    struct NodeTriangles {
+        std::uint64_t step = 0;         // contactStep the candidates were taken in
+        Vec3 lo, hi;                    // mm, the box they were queried with
+        std::vector<std::int32_t> tris;
+    };
+    std::vector<std::vector<std::vector<NodeTriangles>>> triCache;  // [surface][piece][node]
+    std::uint64_t contactStep = 0;
 
     // ---------------------------------------------------------------- geometry
     Vec3 posed(const NeedlePose& p, int k) const { return p.position + p.orientation * needleLocal[k]; }
@@ -538,18 +545,31 @@ struct Suture::Impl {
             for (int p = 0; p < int(pieces.size()); ++p) {
                 auto& pc = pieces[p];
                 markNearPierce(p, sidx);
+                auto& cache = triCache[sidx][p];
+                cache.resize(pc.x.size());
                 for (int i = 0; i < pc.nodeCount(); ++i) {
                     if (pc.pinned[i] || nearPierce[i]) continue;
                     const Vec3 ext = Vec3::Constant(r);
                     const Vec3 lo = pc.xOld[i].cwiseMin(pc.x[i]) - ext, hi = pc.xOld[i].cwiseMax(pc.x[i]) + ext;
                     // Most of the thread is nowhere near a given vessel.
                     if ((lo.array() > box[1].array()).any() || (hi.array() < box[0].array()).any()) continue;
-                    ++stampClock;
-                    hash.query(lo, hi, [&](std::int32_t t) {
-                        if (triStamp[sidx][t] == stampClock) return;
-                        triStamp[sidx][t] = stampClock;
-                        triangleContact(pc, i, P[T[t][0]], P[T[t][1]], P[T[t][2]], r);
-                    });
+                    // Candidates from the hash, queried with the box grown by a
+                    // radius and kept for the step's later contact passes while
+                    // the node's swept box stays inside it.
+                    NodeTriangles& nt = cache[i];
+                    if (nt.step != contactStep || (lo.array() < nt.lo.array()).any() || (hi.array() > nt.hi.array()).any()) {
+                        nt.step = contactStep;
+                        nt.lo = lo - ext;
+                        nt.hi = hi + ext;
+                        nt.tris.clear();
+                        ++stampClock;
+                        hash.query(nt.lo, nt.hi, [&](std::int32_t t) {
+                            if (triStamp[sidx][t] == stampClock) return;
+                            triStamp[sidx][t] = stampClock;
+                            nt.tris.push_back(t);
+                        });
+                    }
+                    for (const std::int32_t t : nt.tris) triangleContact(pc, i, P[T[t][0]], P[T[t][1]], P[T[t][2]], r);
                 }
             }
         }
@@ -566,6 +586,8 @@ struct Suture::Impl {
         triSnapshot.resize(surfaces.size());
         triMargin.resize(surfaces.size(), 0.0);
         triBox.resize(surfaces.size(), {Vec3::Zero(), Vec3::Zero()});
+        triCache.resize(surfaces.size());
+        for (auto& c : triCache) c.resize(pieces.size());
         for (int sidx = 0; sidx < int(surfaces.size()); ++sidx) {
             const auto& ref = surfaces[sidx];
             if (!ref.collide || !ref.positions || !ref.triangles) continue;
@@ -779,6 +801,7 @@ struct Suture::Impl {
                 if (!pc.pinned[i]) pc.x[i] += keep * pc.vel[i] + g;
         }
         if (!surfaces.empty()) buildTriangleHashes();
+        ++contactStep;  // the per-node triangle candidates are this step's
         // Between contact passes the lengths are only relaxed (Gauss-Seidel, a
         // few O(n) sweeps); the exact projection runs once, at the end, from a
         // nearly feasible state where Newton converges in a few iterations.
