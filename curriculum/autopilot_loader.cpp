@@ -4,6 +4,7 @@
 #include "shipped_data.h"
 
 #include <simcore/runtime/grasp_lift_autopilot.h>
+#include <simcore/runtime/knot_tying_autopilot.h>
 #include <simcore/definition_error.h>
 
 #include <QCryptographicHash>
@@ -41,6 +42,44 @@ std::unique_ptr<simcore::Autopilot> readGraspLift(const JsonReader& o)
     return std::make_unique<simcore::GraspLiftAutopilot>(d);
 }
 
+// Knot tying: "throws" is an array of {"wraps": 1|2, "winding": 1|-1}; the rest
+// are KnotTyingDef's fields in snake case with their units.
+std::unique_ptr<simcore::Autopilot> readKnotTying(const JsonReader& o)
+{
+    simcore::KnotTyingDef d;
+    d.suture = o.string(QStringLiteral("suture"), QString::fromStdString(d.suture)).toStdString();
+    d.wrapHand = readHand(o);
+    d.throws.clear();
+    for (const JsonReader& t : o.objects(QStringLiteral("throws")))
+        d.throws.push_back({t.integer(QStringLiteral("wraps"), 1, 1, 3), t.integer(QStringLiteral("winding"), 1, -1, 1)});
+    auto num = [&](const char* key, double& field, double lo, double hi) { field = o.number(QLatin1String(key), field, lo, hi); };
+    num("long_grasp_mm", d.longGrasp_mm, 0.5, 50.0);
+    num("short_grasp_mm", d.shortGrasp_mm, 0.2, 50.0);
+    num("wrap_height_mm", d.wrapHeight_mm, 0.1, 20.0);
+    num("wrap_offset_mm", d.wrapOffset_mm, -10.0, 10.0);
+    num("wrap_back_mm", d.wrapBack_mm, 0.1, 20.0);
+    num("wrap_radius_mm", d.wrapRadius_mm, 0.1, 20.0);
+    num("pitch_deg", d.pitch_deg, 0.0, 79.0);
+    num("reach_opening", d.reachOpening, 0.31, 1.0);
+    num("draw_back_mm", d.drawBack_mm, 0.1, 20.0);
+    num("slack_mm", d.slack_mm, 0.0, 20.0);
+    num("pull_height_mm", d.pullHeight_mm, 0.0, 20.0);
+    num("approach_height_mm", d.approachHeight_mm, 0.01, 20.0);
+    num("lift_away_mm", d.liftAway_mm, 0.01, 50.0);
+    num("move_s", d.move_s, 0.01, 60.0);
+    num("descend_s", d.descend_s, 0.01, 60.0);
+    num("jaw_s", d.jaw_s, 0.01, 60.0);
+    num("lift_s", d.lift_s, 0.01, 60.0);
+    num("wrap_s", d.wrap_s, 0.01, 60.0);
+    num("reach_s", d.reach_s, 0.01, 60.0);
+    num("draw_s", d.draw_s, 0.01, 60.0);
+    num("tighten_s", d.tighten_s, 0.01, 60.0);
+    num("away_s", d.away_s, 0.01, 60.0);
+    num("settle_s", d.settle_s, 0.01, 600.0);
+    num("sample_rate_hz", d.sampleRate_hz, 1.0, 2000.0);
+    return std::make_unique<simcore::KnotTyingAutopilot>(d);
+}
+
 }  // namespace
 
 LoadedAutopilot parseAutopilot(const QString& file, const QByteArray& bytes)
@@ -54,7 +93,8 @@ LoadedAutopilot parseAutopilot(const QString& file, const QByteArray& bytes)
     const QString type = root.string(QStringLiteral("type"));
     try {
         if (type == QLatin1String("grasp_lift")) out.pilot = readGraspLift(root);
-        else root.fail(QStringLiteral("type"), QStringLiteral("unknown autopilot type '%1' (known: grasp_lift)").arg(type));
+        else if (type == QLatin1String("knot_tying")) out.pilot = readKnotTying(root);
+        else root.fail(QStringLiteral("type"), QStringLiteral("unknown autopilot type '%1' (known: grasp_lift, knot_tying)").arg(type));
     } catch (const simcore::DefinitionError& e) {
         throw LoadError(file, QString::fromStdString(e.field()), QString::fromUtf8(e.what()));
     }

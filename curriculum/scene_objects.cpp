@@ -70,6 +70,11 @@ simcore::SutureObjectDef readSuture(const JsonReader& o, const std::string& name
     d.direction = readDirection(o, QStringLiteral("direction"), d.direction);
     d.needleSide = readDirection(o, QStringLiteral("needle_side"), d.needleSide);
     d.heldBy = o.string(QStringLiteral("held_by"), QString()).toStdString();
+    if (o.has(QStringLiteral("pre_pierced")))
+        for (const JsonReader& pp : o.objects(QStringLiteral("pre_pierced"))) {
+            if (!pp.has(QStringLiteral("point_mm"))) pp.fail(QStringLiteral("point_mm"), QStringLiteral("is required"));
+            d.prePierced.push_back({pp.string(QStringLiteral("vessel")).toStdString(), readVec3(pp, QStringLiteral("point_mm"), {})});
+        }
     if (std::abs(d.needleSide.dot(d.direction)) > 0.999)
         o.fail(QStringLiteral("needle_side"), QStringLiteral("must not be parallel to direction"));
     return d;

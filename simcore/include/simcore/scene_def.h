@@ -20,6 +20,16 @@ struct VesselObjectDef {
     VesselDef vessel;
 };
 
+// A place where the thread already passes through a vessel wall at the start
+// (a stitch passed before the exercise begins, e.g. the knot-tying stage). The
+// suture stage pierces the thread there at reset: the face of the vessel's
+// settled surface nearest point_mm, at the arc position of the straight thread
+// nearest to it. The thread's layout must pass within a few hundredths of a mm.
+struct PrePierceDef {
+    std::string vessel;             // name of a vessel the thread interacts with
+    Vec3 point_mm = Vec3::Zero();   // on or near the vessel's surface, scene frame, mm
+};
+
 // The needle and thread, laid out straight at the start (Suture's constructor).
 struct SutureObjectDef {
     std::string name = "suture";
@@ -30,6 +40,8 @@ struct SutureObjectDef {
     // Name of the instrument whose closed jaws hold the needle at the start (the
     // needle is handed over loaded, as a scrub nurse does); empty: the needle is free.
     std::string heldBy;
+    // Walls the thread already passes through at the start, in any order.
+    std::vector<PrePierceDef> prePierced;
 };
 
 // An instrument a tracker hand drives.

@@ -33,6 +33,13 @@ void validate(const SceneDef& scene)
             if (!interacts(scene, scene.suture->heldBy, scene.suture->name))
                 throw DefinitionError("SceneDef.suture.heldBy", "the interaction table must join the holder and the suture");
         }
+        for (std::size_t i = 0; i < scene.suture->prePierced.size(); ++i) {
+            const PrePierceDef& pp = scene.suture->prePierced[i];
+            const std::string field = "SceneDef.suture.prePierced[" + std::to_string(i) + "].vessel";
+            if (!findVessel(scene, pp.vessel)) throw DefinitionError(field, "no vessel named \"" + pp.vessel + "\"");
+            if (!interacts(scene, scene.suture->name, pp.vessel))
+                throw DefinitionError(field, "the interaction table must join the suture and the vessel");
+        }
     }
     bool handTaken[kInstrumentCount] = {false, false};
     for (std::size_t i = 0; i < scene.instruments.size(); ++i) {

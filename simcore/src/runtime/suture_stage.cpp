@@ -6,8 +6,11 @@
 #include <simcore/runtime/stage_runner.h>
 #include <simcore/tools/tool_geometry.h>
 
+#include <simcore/definition_error.h>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace simcore {
 
@@ -70,7 +73,47 @@ void SutureStage::reset()
             hold.kind = 1;
             init.holding[h] = 1;
         }
+    prePierce();
+    init.activePierces = static_cast<int>(pierceIds_.size());
     out_.reset(init);
+}
+
+void SutureStage::prePierce()
+{
+    if (def_.prePierced.empty()) return;
+    if (!tissue_) throw DefinitionError("SceneDef.suture.prePierced", "the scene has no vessels to pierce");
+    const TissueOutput& t = tissue_->output().previous();  // the settled vessels
+    const auto& x = suture_.positions(0);
+    for (std::size_t i = 0; i < def_.prePierced.size(); ++i) {
+        const PrePierceDef& pp = def_.prePierced[i];
+        int v = 0;
+        while (v < tissue_->vesselCount() && tissue_->vesselName(v) != pp.vessel) ++v;
+        if (v == tissue_->vesselCount())
+            throw DefinitionError("SceneDef.suture.prePierced[" + std::to_string(i) + "].vessel", "no vessel named \"" + pp.vessel + "\"");
+        // The face nearest the point, by brute force: once per reset.
+        const auto& P = t.positions[v];
+        const auto& T = tissue_->mesh(v).triangles;
+        SurfaceAnchor anchor;
+        anchor.surface = v;
+        double best = std::numeric_limits<double>::infinity();
+        for (const auto& tri : T) {
+            const PointTriangleResult r = closestPointTriangle(pp.point_mm, P[tri[0]], P[tri[1]], P[tri[2]]);
+            if (r.distance < best) best = r.distance, anchor.nodes = tri, anchor.barycentric = r.barycentric;
+        }
+        const Vec3 hole = anchor.barycentric[0] * P[anchor.nodes[0]] + anchor.barycentric[1] * P[anchor.nodes[1]]
+                          + anchor.barycentric[2] * P[anchor.nodes[2]];
+        // Where the straight thread passes closest to the hole (behind the needle).
+        double sBest = 0.0, dBest = std::numeric_limits<double>::infinity();
+        for (int e = suture_.needleEdgeCount(0); e + 1 < static_cast<int>(x.size()); ++e) {
+            const double u = closestOnSegment(hole, x[e], x[e + 1]);
+            const double dist = (x[e] + u * (x[e + 1] - x[e]) - hole).norm();
+            if (dist < dBest) dBest = dist, sBest = arcAt(suture_, 0, e, u);
+        }
+        // The surface is registered again every step (updateEnvironment); here it
+        // is the settled shape the anchor was found on.
+        suture_.setSurface(v, {&t.positions[v], &T, true});
+        pierceIds_.push_back(suture_.pierce(0, sBest, anchor));
+    }
 }
 
 NeedlePose SutureStage::currentNeedlePose() const
@@ -112,6 +155,7 @@ void SutureStage::updateHands(const StepContext& ctx, SutureOutput& out)
         const GraspLatch::Edge edge = st.valid ? hold.latch.update(hand.def->tool, st.jaw) : GraspLatch::Edge::None;
         if (edge == GraspLatch::Edge::Grasp) {
             const ThreadTarget target = threadTarget(hand, st, prev);
+
             if (target.target == GraspTarget::Needle) {
                 Hold& other = holds_[1 - h];
                 if (other.kind == 1) {  // a hand-over: the needle leaves the other hand

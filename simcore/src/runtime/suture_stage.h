@@ -41,6 +41,8 @@ private:
     void addPierces(const StepContext& ctx, SutureOutput& out);
     void fillOutput(const StepContext& ctx, SutureOutput& out);
     NeedlePose currentNeedlePose() const;
+    // The scene's pre-pierced walls (SutureObjectDef::prePierced), at reset.
+    void prePierce();
 
     SutureObjectDef def_;
     Hands hands_;
