@@ -54,7 +54,7 @@ std::unique_ptr<simcore::Autopilot> readKnotTying(const JsonReader& o)
         d.throws.push_back({t.integer(QStringLiteral("wraps"), 1, 1, 3), t.integer(QStringLiteral("winding"), 1, -1, 1)});
     auto num = [&](const char* key, double& field, double lo, double hi) { field = o.number(QLatin1String(key), field, lo, hi); };
     num("long_grasp_mm", d.longGrasp_mm, 0.5, 50.0);
-    num("short_grasp_mm", d.shortGrasp_mm, 0.2, 50.0);
+    num("short_grasp_mm", d.shortGrasp_mm, 0.0, 50.0);
     num("wrap_height_mm", d.wrapHeight_mm, 0.1, 20.0);
     num("wrap_offset_mm", d.wrapOffset_mm, -10.0, 10.0);
     num("wrap_back_mm", d.wrapBack_mm, 0.1, 20.0);
