@@ -29,7 +29,7 @@ public:
 
     // Every pierce so far with where it holds the thread now (while the loop is idle).
     struct Pierce {
-        double t = 0.0;  // s, step of the crossing
+        double t = 0.0;  // s, step of the crossing (-1: pierced by the scene before the run)
         int vessel = -1;
         bool entering = true;
         bool active = false;  // false: the thread slid out
@@ -54,6 +54,8 @@ private:
     void passHoles();
     void fillOutput(const StepContext& ctx, SutureOutput& out);
     NeedlePose currentNeedlePose() const;
+    // The scene's pre-pierced walls (SutureObjectDef::prePierced), at reset.
+    void prePierce();
 
     SutureObjectDef def_;
     Hands hands_;
