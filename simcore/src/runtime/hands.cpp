@@ -1,5 +1,10 @@
 #include "hands.h"
 
+#include <Eigen/SVD>
+
+#include <cmath>
+#include <numbers>
+
 namespace simcore {
 
 Hands handsOf(const SceneDef& scene)
@@ -32,6 +37,33 @@ ThreadTarget threadTarget(const Hand& hand, const InstrumentState& st, const Sut
     }
     if (!hand.vessels.empty()) out.target = GraspTarget::Tissue;
     return out;
+}
+
+NeedlePose needlePoseFromPolygon(const SutureDef& def, const std::vector<Vec3>& piece0, int needleEdges)
+{
+    const double R = needleRadius(def);
+    const double theta = 2.0 * std::numbers::pi * def.needleArcFraction;
+    const int n = needleEdges + 1;
+    Vec3 cl = Vec3::Zero(), cw = Vec3::Zero();
+    std::vector<Vec3> local(n);
+    for (int k = 0; k < n; ++k) {
+        const double phi = theta * k / needleEdges;
+        local[k] = Vec3(R * std::cos(phi), R * std::sin(phi), 0.0);
+        cl += local[k];
+        cw += piece0[k];
+    }
+    cl /= n;
+    cw /= n;
+    Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+    for (int k = 0; k < n; ++k) h += (local[k] - cl) * (piece0[k] - cw).transpose();
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d v = svd.matrixV();
+    if ((v * svd.matrixU().transpose()).determinant() < 0) v.col(2) *= -1.0;
+    const Eigen::Matrix3d r = v * svd.matrixU().transpose();
+    NeedlePose pose;
+    pose.orientation = Quat(r).normalized();
+    pose.position = cw - r * cl;
+    return pose;
 }
 
 }  // namespace simcore

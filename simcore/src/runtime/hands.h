@@ -34,4 +34,9 @@ struct ThreadTarget {
 
 ThreadTarget threadTarget(const Hand& hand, const InstrumentState& st, const SutureOutput& suture);
 
+// Recovers the rigid needle's pose from its published polygon (tip first): the
+// least-squares rotation of the needle's local arc onto the points. The suture
+// stage asks Suture::needlePose; an autopilot sees only what is published.
+NeedlePose needlePoseFromPolygon(const SutureDef& def, const std::vector<Vec3>& piece0, int needleEdges);
+
 }  // namespace simcore
