@@ -317,10 +317,9 @@ void TstStitchAutopilot::jitteredEndsAreStillStitchedAtTheBite()
 
 void TstStitchAutopilot::pullLeavesTheTail()
 {
-    // Finer ends and slower tools than the other cases: with 2.4 mm ends of 20
-    // nodes per ring at the faster speeds the suture produces a non-finite node
-    // during this pull (as it does in the jittered 60 deg stitch); reported, not
-    // yet diagnosed.
+    // Finer ends and slower tools than the other cases. This pull once made the
+    // thread non-finite (a singular step of the suture's length projection); the
+    // finite check below is what found it.
     const SceneDef scene = endToEnd({}, {}, Resolution{3.0, 30, 26});
     StitchDef def = quick(StitchDef{});
     def.moveSpeed_mm_per_s = 8.0;
