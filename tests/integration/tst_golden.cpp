@@ -41,6 +41,19 @@ bool sameValue(const QJsonValue& a, const QJsonValue& b, const QString& where, Q
     return true;
 }
 
+// The run's arguments as kept in the file: paths inside the source tree relative
+// to it, so a clone elsewhere reads the same table.
+QJsonArray portable(const QStringList& args)
+{
+    QJsonArray out;
+    for (const QString& a : args) {
+        QString p = a;
+        p.replace(QStringLiteral(MICROSIM_SOURCE_DIR), QStringLiteral("<source>"));
+        out.append(p);
+    }
+    return out;
+}
+
 }  // namespace
 
 class TstGolden : public QObject {
@@ -69,7 +82,7 @@ void TstGolden::replayGivesTheKeptMetrics()
         const QJsonObject doc = parseJson(r);
         QFile f(kept);
         QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
-        f.write(QJsonDocument(QJsonObject{{"run", QJsonArray::fromStringList(args)},
+        f.write(QJsonDocument(QJsonObject{{"run", portable(args)},
                                           {"metrics", doc.value("metrics")},
                                           {"state_hash", doc.value("state_hash")},
                                           {"valid", doc.value("valid")}})
@@ -79,7 +92,7 @@ void TstGolden::replayGivesTheKeptMetrics()
     QFile f(kept);
     QVERIFY2(f.open(QIODevice::ReadOnly), qPrintable(kept + QStringLiteral(": missing (MICROSIM_UPDATE_GOLDEN=1 makes it)")));
     const QJsonObject golden = QJsonDocument::fromJson(f.readAll()).object();
-    QCOMPARE(golden.value("run").toArray(), QJsonArray::fromStringList(args));  // the table and the files agree
+    QCOMPARE(golden.value("run").toArray(), portable(args));  // the table and the files agree
     const CliResult r = runCli({"replay", rec, "--json"});
     QVERIFY2(r.exitCode == 0, r.err.constData());
     const QJsonObject doc = parseJson(r);

@@ -125,16 +125,14 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
         w.lambda[0] = w.rhs[0] / b;
         for (int e = 1; e < m; ++e) {
             b = w.diag[e] - w.off[e - 1] * w.cp[e - 1];
+            // A singular system (a free node between two pins, both edges in one
+            // line: no motion of it changes their lengths to first order) would
+            // give an infinite step; that row keeps only its own diagonal.
+            if (!(b > 1e-9 * w.diag[e])) b = w.diag[e];
             w.cp[e] = w.off[e] / b;
             w.lambda[e] = (w.rhs[e] - w.off[e - 1] * w.lambda[e - 1]) / b;
         }
         for (int e = m - 2; e >= 0; --e) w.lambda[e] -= w.cp[e] * w.lambda[e + 1];
-        // A singular system (a free node between two pins, both edges in one
-        // line: no motion of it changes their lengths to first order) has no
-        // Newton step; leave x as it is and let the caller's fallback take over.
-        bool finiteStep = true;
-        for (int e = 0; e < m && finiteStep; ++e) finiteStep = std::isfinite(w.lambda[e]);
-        if (!finiteStep) break;
         // dx = -W J^T lambda; J^T lambda at node i = lambda_{i-1} d_{i-1}/l_{i-1} - lambda_i d_i/l_i.
         // Far from the constraint set (a collapsed average) the full Newton step
         // can overshoot: backtrack on the sum of squared residuals.
