@@ -72,7 +72,10 @@ Tracking track(const Scenario& sc, const References& refs, simcore::QuasiStaticS
 {
     const double calibrated = unitCost(sc, solver);
     MassSpringState s = simcore::restState(sc.vessel.mesh);
-    if (auto* p = dynamic_cast<simcore::PcgNewtonSolver*>(&solver)) p->resetWarmStart(s);
+    if (auto* p = dynamic_cast<simcore::PcgNewtonSolver*>(&solver)) {
+        p->resetWarmStart(s);
+        p->dropCachedColumns();  // the calibration held the first grab already
+    }
     Tracking t;
     std::vector<double> recent{calibrated};
     double iterCost = calibrated;

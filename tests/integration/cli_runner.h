@@ -15,8 +15,10 @@ struct CliResult {
 };
 
 inline CliResult runProgram(const QString& program, const QStringList& args, const QByteArray& input = {},
-                            const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment(), int timeoutMs = 120000)
+                            const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment(), int timeoutMs = 600000)
 {
+    // The default is generous: a run of a few simulated seconds took over 120 s on a
+    // shared 2-core machine under load 11; ctest's per-test timeout still bounds a hang.
     QProcess p;
     p.setProcessEnvironment(env);
     p.start(QStringLiteral(MICROSIM_BIN_DIR "/") + program, args);
@@ -27,6 +29,7 @@ inline CliResult runProgram(const QString& program, const QStringList& args, con
     if (!p.waitForFinished(timeoutMs)) {
         p.kill();
         p.waitForFinished();
+        r.err = QByteArrayLiteral("timed out after ") + QByteArray::number(timeoutMs / 1000) + " s";
         return r;
     }
     r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;

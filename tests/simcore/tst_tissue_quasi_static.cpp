@@ -85,6 +85,7 @@ private slots:
     void alphaBeyondTheBoundDiverges();
     void pcgFollowsConstraintChanges();
     void stepIsDeterministic();
+    void predictorColumnsAreReusedExactly();
     void stepTearsOverstretchedLinks();
 };
 
@@ -296,6 +297,33 @@ void TstTissueQuasiStatic::stepIsDeterministic()
         }
         QVERIFY2(out[0] == out[1], name);  // bit-identical
     }
+}
+
+// A poke changes the held set every step. The predictor's columns K0^-1 e_j are kept per
+// dof: a solver that reuses them must give bit for bit what one that recomputes
+// every column gives, and solve only for dofs it never held before.
+void TstTissueQuasiStatic::predictorColumnsAreReusedExactly()
+{
+    const Grab g = smallVesselGrab();
+    PcgNewtonSolver cached(g.vessel.mesh, kGravity), fresh(g.vessel.mesh, kGravity);
+    MassSpringState a = restState(g.vessel.mesh), b = a;
+    const std::vector<int> pokes[3] = {g.nodes, g.second, {g.nodes[0], g.second[1]}};
+    for (int f = 1; f <= 9; ++f) {
+        for (MassSpringState* s : {&a, &b}) {
+            std::fill(s->held.begin(), s->held.end(), 0);
+            for (int n : pokes[f % 3]) {
+                s->held[n] = 1;
+                s->positions[n] = g.vessel.mesh.restPositions[n] + 0.005 * f * Vec3::UnitZ();
+            }
+        }
+        fresh.dropCachedColumns();
+        cached.step(a, 2);
+        fresh.step(b, 2);
+        QVERIFY2(a.positions == b.positions, qPrintable(QString("frame %1").arg(f)));
+        QVERIFY(fresh.cachedColumns() == 3 * pokes[f % 3].size());
+    }
+    QCOMPARE(cached.cachedColumns(), std::size_t(3 * (g.nodes.size() + g.second.size())));
+    QVERIFY(maxDistance(a.positions, g.vessel.mesh.restPositions) > 0.01);  // it did move
 }
 
 void TstTissueQuasiStatic::stepTearsOverstretchedLinks()

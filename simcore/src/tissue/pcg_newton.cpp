@@ -166,12 +166,42 @@ void PcgNewtonSolver::updateConstraints(const MassSpringState& s)
         w_.resize(0, 0);
         return;
     }
-    Eigen::MatrixXd e = Eigen::MatrixXd::Zero(3 * dofCount_, c);
-    for (int k = 0; k < c; ++k) e(heldDofs_[k], k) = 1.0;
-    w_ = factor_->llt.solve(e);
+    updateColumns();
+    w_.resize(3 * dofCount_, c);
+    for (int k = 0; k < c; ++k) w_.col(k) = columns_.at(heldDofs_[k]).x;
     Eigen::MatrixXd cap(c, c);
     for (int k = 0; k < c; ++k) cap.row(k) = w_.row(heldDofs_[k]);
     capacitance_.compute(0.5 * (cap + cap.transpose()));
+}
+
+void PcgNewtonSolver::updateColumns()
+{
+    ++columnClock_;
+    std::vector<int> missing;
+    for (int j : heldDofs_) {
+        auto it = columns_.find(j);
+        if (it == columns_.end()) missing.push_back(j);
+        else it->second.lastUse = columnClock_;
+    }
+    if (!missing.empty()) {
+        // Column by column, as Eigen's sparse triangular solve does for a block of
+        // right-hand sides anyway: a column is then bit-identical however it was batched.
+        Eigen::VectorXd e = Eigen::VectorXd::Zero(3 * dofCount_);
+        for (int j : missing) {
+            e[j] = 1.0;
+            columns_[j] = Column{factor_->llt.solve(e), columnClock_};
+            e[j] = 0.0;
+        }
+    }
+    // Bounded memory: about 96 MB of columns, the held ones always kept.
+    const std::size_t budget = std::max<std::size_t>(heldDofs_.size(), (96u << 20) / (sizeof(double) * 3 * dofCount_));
+    if (columns_.size() <= budget) return;
+    std::vector<std::pair<long, int>> byAge;
+    byAge.reserve(columns_.size());
+    for (const auto& [j, col] : columns_)
+        if (col.lastUse != columnClock_) byAge.emplace_back(col.lastUse, j);
+    std::sort(byAge.begin(), byAge.end());
+    for (std::size_t k = 0; k < byAge.size() && columns_.size() > budget; ++k) columns_.erase(byAge[k].second);
 }
 
 void PcgNewtonSolver::applyPreconditioner(const Eigen::VectorXd& r, Eigen::VectorXd& z) const

@@ -6,13 +6,15 @@
 // node and the held ones are eliminated by a small capacitance (Woodbury) matrix.
 // Each frame starts with a predictor: the free nodes take the rest-stiffness response
 // W S^-1 du to the held nodes' motion du since the previous frame (O(nodes x held),
-// no solve), then Newton corrects the nonlinearity.
+// no solve), then Newton corrects the nonlinearity. W's columns are solved once per
+// dof ever held and kept, so held sets that change every step (pokes) stay cheap.
 #include <simcore/tissue/grid_multigrid.h>
 #include <simcore/tissue/node_adjacency.h>
 #include <simcore/tissue/quasi_static.h>
 
 #include <Eigen/Dense>
 #include <memory>
+#include <unordered_map>
 
 namespace simcore {
 
@@ -69,10 +71,16 @@ public:
     // last left (initially the rest shape); call this when the state was changed
     // behind the solver's back.
     void resetWarmStart(const MassSpringState& state) { lastX_ = state.positions; }
+    // Forgets the predictor's cached columns, so that the next held set pays its solves
+    // in full (a benchmark's warm-up must not pre-pay a timed grab).
+    void dropCachedColumns() { columns_.clear(); }
+    // Columns K0^-1 e_j held in the cache.
+    std::size_t cachedColumns() const { return columns_.size(); }
 
 private:
     struct Factor;
     void updateConstraints(const MassSpringState& state);
+    void updateColumns();
     void predict(MassSpringState& state);
     void smoothNearHeld(MassSpringState& state) const;
     void applyPreconditioner(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
@@ -85,6 +93,15 @@ private:
     int dofCount_ = 0;
     std::vector<int> heldDofs_;            // scalar dofs held in the current frame
     Eigen::MatrixXd w_;                    // K0^-1 E
+    // K0^-1 e_j per scalar dof j ever held, most recently used kept: a column does not
+    // depend on which other dofs are held, so a poke that changes the held set every
+    // step pays a solve only for dofs it had not held before.
+    struct Column {
+        Eigen::VectorXd x;
+        long lastUse = 0;
+    };
+    std::unordered_map<int, Column> columns_;
+    long columnClock_ = 0;
     Eigen::LLT<Eigen::MatrixXd> capacitance_;  // E^T K0^-1 E
     std::vector<std::uint8_t> cachedHeld_;
     PcgPreconditioner cachedPreconditioner_ = PcgPreconditioner::RestCholesky;
