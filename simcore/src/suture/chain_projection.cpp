@@ -22,6 +22,30 @@ double runError(const std::vector<Vec3>& x, const std::vector<double>& rest, int
     return e;
 }
 
+// Pins at least as far apart as the edges between them reach: no placement meets every
+// length, and the sweeps below would spend all their passes converging to the straight
+// line (in the stitch pull, half the calls and nearly all of a step's time).
+bool taut(const std::vector<Vec3>& x, const std::vector<double>& rest, int from, int to)
+{
+    double reach = 0.0;
+    for (int i = from; i < to; ++i) reach += rest[i];
+    return (x[to] - x[from]).norm() >= reach;
+}
+
+// The least-squares answer to a taut span: straight between the pins, every edge
+// stretched by the same factor.
+void layStraight(std::vector<Vec3>& x, const std::vector<double>& rest, int from, int to)
+{
+    double reach = 0.0;
+    for (int i = from; i < to; ++i) reach += rest[i];
+    const Vec3 x0 = x[from], span = x[to] - x[from];
+    double along = 0.0;
+    for (int i = from + 1; i < to; ++i) {
+        along += rest[i - 1];
+        x[i] = x0 + (along / reach) * span;
+    }
+}
+
 // oneSidedOnly: sweep only the runs with a single pinned neighbour (free tails),
 // which one follow-the-leader pass from the pin makes exact.
 void sweepRuns(std::vector<Vec3>& x, const std::vector<double>& rest, const std::vector<double>& invMass, int first, int last,
@@ -45,7 +69,9 @@ void sweepRuns(std::vector<Vec3>& x, const std::vector<double>& rest, const std:
         auto down = [&](int from, int to) {
             for (int i = from; i >= to; --i) x[i] = x[i + 1] + rest[i] * unitOr(x[i] - x[i + 1], Vec3::UnitX());
         };
-        if (left && right) {
+        if (left && right && taut(x, rest, a - 1, b + 1)) {
+            layStraight(x, rest, a - 1, b + 1);
+        } else if (left && right) {
             for (int pass = 0; pass < 4000; ++pass) {
                 if (pass == 50) {
                     // A chain folded onto one line stays on it under these
