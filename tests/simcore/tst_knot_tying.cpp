@@ -120,7 +120,7 @@ TieRun tie(const KnotTyingDef& def, double duration_s = 0.0)
             r.grasps += e.type == "grasp";
             r.breaks += e.type == "thread_break";
             if (verbose() && (e.type == "grasp" || e.type == "release" || e.type == "thread_break"))
-                std::printf("  t=%.3f %s\n", ctx.time_s, e.type.c_str());
+                std::printf("  t=%.3f %s %s arc %.3f\n", ctx.time_s, e.type.c_str(), e.text("instrument").c_str(), e.number("arc_mm", -1));
         }
         const std::vector<ObjectNodes> nodes = sim.objectNodes();
         const std::vector<Vec3>* x = nullptr;
@@ -331,7 +331,6 @@ void TstKnotTying::tiesASingleThrow()
     }
     QEXPECT_FAIL("", "the short end is not yet drawn through the turns: no knot forms (docs/suture.md, Knot tying)", Continue);
     QCOMPARE(correct, 200);
-    QEXPECT_FAIL("", "pulling the ends apart over the turns stretches edges (the 1D stretch ignores the turns' path)", Continue);
     QVERIFY2(r.maxEdgeError < 1e-6, qPrintable(QString("edge error %1").arg(r.maxEdgeError)));
 }
 

@@ -258,21 +258,26 @@ void KnotTyingAutopilot::planReach(const Simulation& sim, int k, double t0)
     // Look again where the short end lies now: winding may have drawn it in.
     const Vec3 target = x[aim_.shortNode] + 0.05 * f;
     const Vec3 turns = target - def_.wrapBack_mm * f;  // where the turns ride now
-    // The working hand follows the turns, a little back toward the hinge, so
-    // the turns do not run down the tipped jaws.
-    const Pose workFollow{workNow.position_mm + (turns - aim_.wrapCentre) - 0.5 * f, workNow.orientation};
+    // The working hand holds the turns up the tipped jaws: the long end's strand
+    // from the hole pulls them toward the tips, so the hand's strand leaves them
+    // back toward the hinge (and up), and the frictionless turns stay put.
+    const Vec3 n = (z - z.dot(f) * f).normalized();
+    const Vec3 hold = (-0.8 * f + 0.6 * n).normalized();
+    const Pose workFollow{turns + 2.0 * def_.wrapRadius_mm * hold, workNow.orientation};
     double t = t0 + def_.reach_s;
     wrap_.keyframes.push_back({t, Pose{target, reachQ}, def_.reachOpening});
     work_.keyframes.push_back({t, workFollow, 0.0});
     t += def_.jaw_s;
     wrap_.keyframes.push_back({t, Pose{target, reachQ}, 0.0});
     work_.keyframes.push_back({t, workFollow, 0.0});
-    // The short end drawn back along the jaws while the long end is drawn
-    // toward the stitch: the turns slide off the tips onto the short end.
+    // The short end drawn back along the jaws, through the turns, which slide
+    // off the tips onto it; the working hand takes up the thread the turns free
+    // as they close from the jaws onto the strand, so they close around it
+    // instead of falling loose.
     t += def_.draw_s;
     const Vec3 drawn = target - (def_.wrapBack_mm + def_.drawBack_mm) * f;
     wrap_.keyframes.push_back({t, Pose{drawn, reachQ}, 0.0});
-    work_.keyframes.push_back({t, Pose{aim_.stitch - 1.0 * u + 1.0 * z, workNow.orientation}, 0.0});
+    work_.keyframes.push_back({t, Pose{workFollow.position_mm + def_.wrapRadius_mm * hold, workNow.orientation}, 0.0});
 
     // Apart along the stitch, the ends crossing over it, until the straight path
     // between the hands through the holes is the thread between them less the slack.

@@ -264,6 +264,29 @@ struct Suture::Impl {
                 }
             }
         }
+        // A span with a soft end nearly taut (less slack than an edge) is pulled
+        // taut: the constrained edges, laid through their points along the chain,
+        // would otherwise stick out of the straight line by up to an edge and leave
+        // the free nodes between them too little thread (the projection then
+        // stretches an edge). The soft end slides toward the slacker side, so
+        // the nearly taut run is laid straight like a slid one.
+        if (!hards.empty())
+            for (int sweep = 0; sweep < 2 * n; ++sweep) {
+                bool changed = false;
+                for (int k = 0; k + 1 < n; ++k) {
+                    const double slack = S(k + 1) - S(k) - D(k);
+                    const double margin = std::max(pc.rest[pc.edgeAt(S(k))], pc.rest[pc.edgeAt(S(k + 1))]);
+                    if (!(slack > 0.0 && slack < margin)) continue;
+                    const double before = k > 0 ? S(k) - S(k - 1) - D(k - 1) : S(k);
+                    const double after = k + 2 < n ? S(k + 2) - S(k + 1) - D(k + 1) : len - S(k + 1);
+                    const bool moveLow = !hard(k) && (hard(k + 1) || before >= after);
+                    if (moveLow) S(k) += slack;
+                    else if (!hard(k + 1)) S(k + 1) -= slack;
+                    else continue;
+                    changed = true;
+                }
+                if (!changed) break;
+            }
         // Spans pulled exactly straight (the slid ones) are laid straight: the
         // length projection has no interior solution there.
         for (int k = 0; k + 1 < n; ++k) {
@@ -357,6 +380,41 @@ struct Suture::Impl {
         }
     }
 
+    // Two straight spans meeting at a constraint (a taut thread pulled through a
+    // hole at an angle): the edge that contains the constraint's s cannot lie on
+    // both lines, and each span laying its end edges straight would leave one edge
+    // across the corner too long or too short. The three edges around the corner
+    // are laid instead as a symmetric trapezoid between the last node of the
+    // first line and the first node of the second (both exact on their lines),
+    // bulging toward the constraint point: every edge keeps its length and the
+    // thread cuts the corner by less than one edge.
+    void roundCorners(Piece& pc, int p)
+    {
+        const auto& sts = stretches[p];
+        for (std::size_t i = 0; i < sts.size(); ++i)
+            for (std::size_t j = 0; j < sts.size(); ++j) {
+                if (i == j || sts[i].ids.back() != sts[j].ids.front()) continue;
+                if (std::abs(sts[i].lambda - 1.0) > 1e-9 || std::abs(sts[j].lambda - 1.0) > 1e-9) continue;
+                const ConstraintState& c = cons[sts[i].ids.back()];
+                const int e = pc.edgeAt(c.s);
+                if (e < 1 || e + 2 >= pc.nodeCount()) continue;
+                if (pc.arc[e - 1] < cons[sts[i].ids.front()].s - 1e-12 || pc.arc[e + 2] > cons[sts[j].ids.back()].s + 1e-12) continue;
+                const double r0 = pc.rest[e - 1], r1 = pc.rest[e], r2 = pc.rest[e + 1];
+                if (std::abs(r0 - r2) > 1e-12 * r0) continue;
+                const Vec3 p1 = pc.x[e - 1], p2 = pc.x[e + 2];
+                const double dist = (p2 - p1).norm();
+                if (!(dist > 1e-300) || dist > r0 + r1 + r2) continue;
+                const Vec3 w = (p2 - p1) / dist;
+                Vec3 nrm = (c.point - p1) - (c.point - p1).dot(w) * w;
+                nrm = unitOr(nrm, w.unitOrthogonal());
+                const double along = 0.5 * (dist - r1);
+                const double h = std::sqrt(std::max(0.0, r0 * r0 - along * along));
+                pc.x[e] = p1 + along * w + h * nrm;
+                pc.x[e + 1] = p2 - along * w + h * nrm;
+                pc.pinned[e] = pc.pinned[e + 1] = 1;
+            }
+    }
+
     // Follow-the-leader (paper): every constrained edge is placed through its
     // constraint point; from each, followers move to edge length along the line
     // to their old position, up and down to the next constraint or an end;
@@ -374,6 +432,7 @@ struct Suture::Impl {
                 pc.needlePose = c.needlePose;
             }
         for (const auto& st : stretches[p]) placeStretch(pc, st);
+        roundCorners(pc, p);
         auto& inStretch = scratchInStretch;
         inStretch.assign(cons.size(), 0);
         for (const auto& st : stretches[p])
