@@ -6,6 +6,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace simcore;
@@ -14,6 +15,7 @@ class TstSutureConstraints : public QObject {
     Q_OBJECT
 private slots:
     void slidingMovesConstrainedPointByPulledLength();
+    void slidingRoundACornerKeepsEveryEdge();
     void breaksAtDocumentedTensionNeverBelow();
     void softBetweenHardSlidesInstead();
     void stretchSharedThroughSoftConstraint();
@@ -68,6 +70,55 @@ void TstSutureConstraints::slidingMovesConstrainedPointByPulledLength()
     }
     QVERIFY(pulled > 2.0);
     // Sliding is continuous: the arc position changed by less than an edge per step.
+}
+
+// Pulled sideways out of the second of two holes: the thread is taut from the
+// first hole to the second and from there to the hand, with a right-angle corner
+// at the second hole somewhere inside an edge. Every edge keeps its length (the
+// corner is cut by less than an edge), and the thread slides through both holes
+// by the pulled length.
+void TstSutureConstraints::slidingRoundACornerKeepsEveryEdge()
+{
+    Suture s;
+    s.setGravityEnabled(false);
+    s.setSelfContactEnabled(false);
+    const double s1 = s.swageArc(0) + 10.03, s2 = s.swageArc(0) + 12.07;  // inside edges
+    const double L = s.pieceLength(0);
+    Wall w1(s.pointAt(0, s1)), w2(s.pointAt(0, s2));
+    s.setSurface(0, {&w1.positions, &w1.triangles, false});
+    s.setSurface(1, {&w2.positions, &w2.triangles, false});
+    const Vec3 hole1 = s.pointAt(0, s1), hole2 = s.pointAt(0, s2);
+    const int p1 = s.pierce(0, s1, {0, {0, 1, 2}, {1.0 / 3, 1.0 / 3, 1.0 / 3}});
+    const int p2 = s.pierce(0, s2, {1, {0, 1, 2}, {1.0 / 3, 1.0 / 3, 1.0 / 3}});
+    const double sh = s2 + 1.0;
+    const int h = s.grasp(0, sh, s.pointAt(0, sh));
+    QVERIFY(sh < L);
+    Vec3 hand = hole2 + Vec3(0.0, 1.0, 0.0);  // straight out of the second hole, across the line of the first
+    s.moveHard(h, hand);
+    double pulled = 0;
+    for (int k = 0; k < 160; ++k) {
+        if (k > 0) hand += Vec3(0.0, 0.013, 0.0);
+        s.moveHard(h, hand);
+        s.step(1e-3);
+        pulled = (hand - hole2).norm() - (sh - s2);
+        QVERIFY2(test::maxRelativeEdgeError(s) < 1e-6,
+                 qPrintable(QStringLiteral("step %1: edge error %2").arg(k).arg(test::maxRelativeEdgeError(s))));
+        QVERIFY2(std::abs((s2 - s.constraint(p2).s) - pulled) < 1e-9,
+                 qPrintable(QStringLiteral("step %1: slid %2, pulled %3").arg(k).arg(s2 - s.constraint(p2).s).arg(pulled)));
+        QVERIFY(std::abs((s1 - s.constraint(p1).s) - pulled) < 1e-9);
+        // Within an edge of each hole: the corner edge cuts the corner.
+        const auto& x = s.positions(0);
+        for (const Vec3& hole : {hole1, hole2}) {
+            double best = 1e9;
+            for (std::size_t i = 0; i + 1 < x.size(); ++i) {
+                const Vec3 a = x[i], b = x[i + 1];
+                const double t = std::clamp((hole - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+                best = std::min(best, (a + t * (b - a) - hole).norm());
+            }
+            QVERIFY2(best < 0.1, qPrintable(QStringLiteral("step %1: hole %2 mm from the thread").arg(k).arg(best)));
+        }
+    }
+    QVERIFY(pulled > 1.0);
 }
 
 void TstSutureConstraints::breaksAtDocumentedTensionNeverBelow()
