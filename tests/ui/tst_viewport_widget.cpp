@@ -12,6 +12,8 @@ private slots:
     void pullChangesImage();
     void instrumentsAndTheirShadows();
     void cutEndShowsWallThickness();
+    void threadDrawnWhereItLies();
+    void vesselShadowClosedAtBothEnds();
 };
 
 namespace {
@@ -172,6 +174,76 @@ void TstViewportWidget::cutEndShowsWallThickness()
     // And the outer wall a millimetre back is the adventitia colour.
     const QColor outer = img.pixelColor(w.projectToPixel(simcore::Vec3(end - 1.0, 0, def.outerRadius_mm)).toPoint());
     QVERIFY2(outer.green() < 0.55 * outer.red(), qPrintable(outer.name()));
+}
+
+void TstViewportWidget::threadDrawnWhereItLies()
+{
+    // The suture is drawn from a thinned-out polyline (vertices within a quarter of
+    // its radius of the chord are dropped) with a four-sided tube: every vertex of
+    // the full polyline must still be covered by thread pixels.
+    test::VesselScene f;
+    f.snap.instruments = simcore::defaultInstruments();
+    double floor_z = 0.0;
+    for (std::size_t i = 2; i < f.snap.objects.front().positions.size(); i += 3)
+        floor_z = std::min(floor_z, double(f.snap.objects.front().positions[i]));
+    f.snap.threads.push_back(simcore::restingSuture(f.snap.instruments[1], floor_z - 1.0));
+    const std::vector<float>& pts = f.snap.threads.front().points;
+    ui::ViewportWidget w;
+    QVERIFY(showViewport(w, {800, 600}));
+    w.showSnapshot(f.snap);
+    ui::MicroscopeView v = w.view();
+    v.magnification = 25;  // the thread 2.8 px wide
+    v.focus_mm = QVector3D(pts[pts.size() / 2 - 1], pts[pts.size() / 2], pts[pts.size() / 2 + 1]);
+    w.setView(v);
+    const QImage img = captureFrame(w);
+    save(img, QStringLiteral("viewport_thread.png"));
+
+    // Blue-black nylon, lit: darker in green than the mat and its shadow, bluer than red.
+    auto looksLikeThread = [](const QColor& c) { return c.green() < 50 && c.blue() > c.red() + 15; };
+    int inside = 0, covered = 0;
+    for (std::size_t i = 0; i + 2 < pts.size(); i += 3) {
+        const QPoint p = w.projectToPixel(simcore::Vec3(pts[i], pts[i + 1], pts[i + 2])).toPoint();
+        if (!img.rect().adjusted(1, 1, -1, -1).contains(p)) continue;
+        ++inside;
+        bool hit = false;
+        for (int dy = -1; dy <= 1 && !hit; ++dy)
+            for (int dx = -1; dx <= 1 && !hit; ++dx) hit = looksLikeThread(img.pixelColor(p + QPoint(dx, dy)));
+        covered += hit;
+    }
+    QVERIFY2(inside >= 20, qPrintable(QString::number(inside)));
+    // Where an instrument's jaw lies over the thread it hides it: allow a tenth.
+    QVERIFY2(covered >= 0.9 * inside, qPrintable(QStringLiteral("%1 of %2").arg(covered).arg(inside)));
+}
+
+void TstViewportWidget::vesselShadowClosedAtBothEnds()
+{
+    // The outer wall casts one winding of its flattened mesh; shadow-only caps over
+    // the open ends close it. Without them the light would pass through the lumen's
+    // opening at one end (the -x end for this lamp): follow the light from a point
+    // inside each end's opening down to the mat; it must land in shadow.
+    test::VesselScene f;
+    ui::ViewportWidget w;
+    QVERIFY(showViewport(w, {800, 600}));
+    w.showSnapshot(f.snap);
+    w.resetView();
+    const QImage img = captureFrame(w);
+    save(img, QStringLiteral("viewport_vessel_shadow.png"));
+
+    const simcore::VesselDef& def = f.vessel();
+    const double inner = def.outerRadius_mm - def.wallThickness_mm;
+    const QVector3D l = ui::ViewportWidget::towardsLight();
+    const simcore::Vec3 towards(l.x(), l.y(), l.z());
+    for (const double x : {def.origin.x(), def.origin.x() + def.length_mm}) {
+        const simcore::Vec3 inOpening(x, 0.6 * inner, 0.5 * inner);
+        const simcore::Vec3 onMat = inOpening - (inOpening.z() - w.backgroundZ()) / towards.z() * towards;
+        const QColor shadow = img.pixelColor(w.projectToPixel(onMat).toPoint());
+        QVERIFY2(!looksLikeVessel(shadow), "the shadow point is hidden by the vessel: move it");
+        // The same mat 1.5 mm further out in +y, beyond any shadow of the vessel.
+        const QColor lit = img.pixelColor(w.projectToPixel(onMat + simcore::Vec3(0, 1.5, 0)).toPoint());
+        QVERIFY2(hueDistance(lit, ui::ViewportWidget::backgroundColour()) < 12, qPrintable(lit.name()));
+        QVERIFY2(shadow.lightness() < 0.8 * lit.lightness(),
+                 qPrintable(QStringLiteral("end x=%1: shadow %2, lit %3").arg(x).arg(shadow.name(), lit.name())));
+    }
 }
 
 QTEST_MAIN(TstViewportWidget)

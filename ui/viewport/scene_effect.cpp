@@ -101,7 +101,7 @@ QVector3D rgb(const QColor& c) { return {float(c.redF()), float(c.greenF()), flo
 
 }  // namespace
 
-SceneEffect::SceneEffect(Shadow shadow, Qt3DCore::QNode* parent) : Qt3DRender::QEffect(parent)
+SceneEffect::SceneEffect(Shadow shadow, Qt3DCore::QNode* parent, bool shaded) : Qt3DRender::QEffect(parent)
 {
     auto* technique = new Qt3DRender::QTechnique(this);
     technique->graphicsApiFilter()->setApi(Qt3DRender::QGraphicsApiFilter::OpenGL);
@@ -127,6 +127,7 @@ SceneEffect::SceneEffect(Shadow shadow, Qt3DCore::QNode* parent) : Qt3DRender::Q
     for (const Eye& e : {Eye{"colour", true, true}, Eye{"left", true, false}, Eye{"right", false, true}}) {
         for (Qt3DRender::QShaderProgram* program : {shading, planar}) {
             if (program == planar && shadow == Shadow::None) continue;
+            if (program == shading && !shaded) continue;
             Qt3DRender::QRenderPass* pass = makePass(QString::fromLatin1(e.name), program, technique);
             if (!(e.red && e.greenBlue)) addMask(pass, e.red, e.greenBlue);
             // Shading: every surface is wound counter-clockwise seen from outside its

@@ -32,10 +32,12 @@ class SceneEffect : public Qt3DRender::QEffect {
 public:
     // How an object of this effect casts its planar shadow. Every shadow fragment
     // costs (llvmpipe spends about as long on the shadows as on the shading), so
-    // surfaces inside another's shadow (lumen, cut and clamped ends inside the outer
-    // wall's) cast none, and closed surfaces draw only one winding of it.
+    // surfaces inside another's shadow (lumen, cut and clamped ends) cast none, and
+    // closed surfaces draw only one winding of it. A vessel's outer wall is closed
+    // for this purpose by shadow-only caps over its open ends (shadow_cap.h).
     enum class Shadow { None, OpenSurface, ClosedSurface };
-    SceneEffect(Shadow shadow, Qt3DCore::QNode* parent);
+    // shaded false: the effect draws only the planar shadow (the caps).
+    SceneEffect(Shadow shadow, Qt3DCore::QNode* parent, bool shaded = true);
 
     // Unit vector towards the lamp.
     void setLight(const QVector3D& towardsLight);

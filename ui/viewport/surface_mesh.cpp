@@ -6,6 +6,7 @@
 #include <Qt3DRender/QGeometryRenderer>
 #include <Qt3DRender/QMaterial>
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -75,19 +76,30 @@ void SurfaceMesh::setTopology(const std::vector<std::uint32_t>& globalIndices)
     indexAttr_->setCount(uint(localIndices_.size()));
     positionAttr_->setCount(uint(globalOfLocal_.size()));
     normalAttr_->setCount(uint(globalOfLocal_.size()));
-    vertexBytes_.resize(qsizetype(globalOfLocal_.size()) * kStride);
+    uploaded_ = false;  // the vertex layout changed: the next positions are uploaded
 }
 
-void SurfaceMesh::setPositions(const std::vector<float>& objectPositions)
+bool SurfaceMesh::setPositions(const std::vector<float>& objectPositions)
 {
+    // A node that did not move keeps its normal and its bytes on the GPU: a sleeping
+    // vessel, or one the snapshot copied unchanged, costs a comparison, not an upload.
     const std::size_t n = globalOfLocal_.size();
-    auto* v = reinterpret_cast<float*>(vertexBytes_.data());
+    gathered_.resize(3 * n);
     for (std::size_t i = 0; i < n; ++i) {
         const float* p = &objectPositions[3 * std::size_t(globalOfLocal_[i])];
+        std::copy(p, p + 3, gathered_.begin() + std::ptrdiff_t(3 * i));
+    }
+    if (uploaded_ && gathered_ == uploadedPositions_) return false;
+    uploadedPositions_.swap(gathered_);
+    uploaded_ = true;
+
+    // A fresh array rather than writing into the one Qt3D still shares: writing would
+    // first copy the old bytes (implicit sharing detaches).
+    QByteArray bytes(qsizetype(n) * kStride, Qt::Uninitialized);
+    auto* v = reinterpret_cast<float*>(bytes.data());
+    for (std::size_t i = 0; i < n; ++i) {
         float* out = v + kFloatsPerVertex * i;
-        out[0] = p[0];
-        out[1] = p[1];
-        out[2] = p[2];
+        std::copy_n(&uploadedPositions_[3 * i], 3, out);
         out[3] = out[4] = out[5] = 0.f;
     }
     // Smooth normals: area-weighted sum of the face normals around each vertex.
@@ -107,7 +119,8 @@ void SurfaceMesh::setPositions(const std::vector<float>& objectPositions)
         if (len > 0.f)
             for (int k = 0; k < 3; ++k) nrm[k] /= len;
     }
-    vertexBuffer_->setData(vertexBytes_);
+    vertexBuffer_->setData(bytes);
+    return true;
 }
 
 }  // namespace ui::viewport

@@ -28,8 +28,9 @@ public:
 
     // New triangles (global node indices of the object).
     void setTopology(const std::vector<std::uint32_t>& globalIndices);
-    // New node positions of the whole object (x, y, z per node).
-    void setPositions(const std::vector<float>& objectPositions);
+    // New node positions of the whole object (x, y, z per node). Recomputes the
+    // normals and uploads only if a node of this surface moved; returns whether it did.
+    bool setPositions(const std::vector<float>& objectPositions);
 
     Qt3DCore::QEntity* entity() const { return entity_; }
 
@@ -42,7 +43,9 @@ private:
     Qt3DCore::QAttribute* indexAttr_;
     std::vector<std::uint32_t> globalOfLocal_;  // object node index of each local vertex
     std::vector<std::uint32_t> localIndices_;
-    QByteArray vertexBytes_;
+    std::vector<float> uploadedPositions_;  // x, y, z per local vertex, as last uploaded
+    std::vector<float> gathered_;           // scratch, kept to avoid allocating per frame
+    bool uploaded_ = false;
 };
 
 }  // namespace ui::viewport

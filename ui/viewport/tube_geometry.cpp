@@ -2,6 +2,7 @@
 
 #include <QVector3D>
 
+#include <algorithm>
 #include <cmath>
 
 namespace ui::viewport {
@@ -42,6 +43,35 @@ TubeGeometry buildTube(const std::vector<float>& points, float radius_mm, int si
         }
     }
     return g;
+}
+
+std::vector<float> simplifyPolyline(const std::vector<float>& points, float tolerance_mm, int maxSpan)
+{
+    const std::size_t n = points.size() / 3;
+    if (n < 3 || maxSpan < 2) return points;
+    auto at = [&](std::size_t i) { return QVector3D(points[3 * i], points[3 * i + 1], points[3 * i + 2]); };
+    // Whether every vertex strictly between a and b lies within the tolerance of segment a-b.
+    auto fits = [&](std::size_t a, std::size_t b) {
+        const QVector3D pa = at(a), ab = at(b) - pa;
+        const float len2 = ab.lengthSquared();
+        for (std::size_t k = a + 1; k < b; ++k) {
+            const QVector3D ak = at(k) - pa;
+            const float t = len2 > 0.f ? std::clamp(QVector3D::dotProduct(ak, ab) / len2, 0.f, 1.f) : 0.f;
+            if ((ak - t * ab).lengthSquared() > tolerance_mm * tolerance_mm) return false;
+        }
+        return true;
+    };
+    std::vector<float> out;
+    out.reserve(points.size());
+    std::size_t a = 0;
+    out.insert(out.end(), {points[0], points[1], points[2]});
+    while (a + 1 < n) {
+        std::size_t b = a + 1;  // the furthest vertex the chord from a may reach
+        while (b + 1 < n && b + 1 - a <= std::size_t(maxSpan) && fits(a, b + 1)) ++b;
+        out.insert(out.end(), {points[3 * b], points[3 * b + 1], points[3 * b + 2]});
+        a = b;
+    }
+    return out;
 }
 
 std::vector<float> arcPoints(double radius_mm, double arc_rad, int segments)

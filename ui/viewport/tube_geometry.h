@@ -15,6 +15,12 @@ struct TubeGeometry {
 // topology depends only on the vertex count and `sides`.
 TubeGeometry buildTube(const std::vector<float>& points, float radius_mm, int sides = 6);
 
+// The polyline with the vertices dropped that lie within tolerance_mm of the chord
+// that replaces them (end points always kept, at most maxSpan segments per chord).
+// The suture's 0.1 mm segments are finer than the screen needs where it lies
+// straight; each dropped vertex saves a ring of tube triangles and their shadow.
+std::vector<float> simplifyPolyline(const std::vector<float>& points, float tolerance_mm, int maxSpan);
+
 // Points along a circular arc in the x-y plane centred on the origin, from angle 0
 // counter-clockwise over arc_rad, then a short sharpening taper is left to the caller.
 std::vector<float> arcPoints(double radius_mm, double arc_rad, int segments);

@@ -2,6 +2,7 @@
 
 #include "instrument_input.h"
 #include "scene_effect.h"
+#include "shadow_cap.h"
 #include "snapshot_source.h"
 #include "stereo_frame_graph.h"
 #include "surface_mesh.h"
@@ -28,6 +29,9 @@
 
 #include <cmath>
 #include <map>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <memory>
 #include <tuple>
 
@@ -37,7 +41,13 @@ using viewport::SurfaceMesh;
 
 namespace {
 
-constexpr int kThreadSides = 6;
+// The thread is 0.02 mm thick: 2 px at the strongest magnification (x25, 720 px
+// high). Four sides look round at that size; six cost half as many triangles again.
+constexpr int kThreadSides = 4;
+// Thread vertices closer than this to the chord that skips them are not drawn
+// (0.3 px at x25), fraction of the thread's radius.
+constexpr float kThreadTolerance = 0.25f;
+constexpr int kThreadMaxSpan = 16;
 constexpr int kNeedleSegments = 24;
 constexpr float kBackgroundDepth_mm = 1.0f;  // below the lowest vessel point
 const QVector3D kTowardsLight = QVector3D(-0.3f, -0.4f, 1.f).normalized();
@@ -58,6 +68,7 @@ struct DrawnObject {
     std::uint64_t topologyRevision = ~std::uint64_t(0);
     std::optional<simcore::RenderColour> colour;
     std::vector<std::unique_ptr<SurfaceMesh>> surfaces;
+    std::vector<std::unique_ptr<SurfaceMesh>> shadowCaps;  // over the open ends, shadow only
 };
 
 struct DrawnThread {
@@ -98,10 +109,12 @@ struct ViewportWidget::Impl {
     Qt3DCore::QEntity* root = nullptr;
     viewport::EyeCameras cameras;
     std::unique_ptr<viewport::StereoFrameGraph> graph;
-    // Lighting is the same in all three; they differ in the planar shadow they cast.
-    viewport::SceneEffect* effect = nullptr;       // instruments, needle, thread: closed or thin
-    viewport::SceneEffect* openEffect = nullptr;   // the outer wall: an open tube
+    // Lighting is the same in both; they differ in the planar shadow they cast.
+    viewport::SceneEffect* effect = nullptr;       // instruments, needle, thread, outer wall: closed or thin
     viewport::SceneEffect* innerEffect = nullptr;  // lumen, cut and clamped ends: inside the wall's shadow
+    // The caps that close the outer wall's open ends for its shadow: no shading.
+    viewport::SceneEffect* capEffect = nullptr;
+    Qt3DRender::QMaterial* capMaterial = nullptr;
     std::map<std::tuple<viewport::SceneEffect*, QRgb, bool>, Qt3DRender::QMaterial*> materials;
     std::map<std::string, DrawnObject> objects;
     std::map<std::string, DrawnThread> threads;
@@ -131,7 +144,7 @@ struct ViewportWidget::Impl {
     Qt3DRender::QMaterial* vesselMaterial(simcore::SurfaceTag tag, const std::optional<simcore::RenderColour>& colour)
     {
         const bool outer = tag == simcore::SurfaceTag::Outer;
-        return material(outer ? openEffect : innerEffect, surfaceColour(tag, colour), tag != simcore::SurfaceTag::Lumen);
+        return material(outer ? effect : innerEffect, surfaceColour(tag, colour), tag != simcore::SurfaceTag::Lumen);
     }
 
     QColor surfaceColour(simcore::SurfaceTag tag, const std::optional<simcore::RenderColour>& override) const
@@ -157,6 +170,20 @@ struct ViewportWidget::Impl {
 ViewportWidget::ViewportWidget(QWidget* parent) : QWidget(parent), d(std::make_unique<Impl>())
 {
     setObjectName(QStringLiteral("viewport"));
+#if defined(__GLIBC__)
+    // Qt3D and Mesa allocate and free a few MB per frame (render views, command
+    // lists, buffer copies). With glibc's adaptive thresholds the heap top is trimmed
+    // and grown again every frame, and each regrown page faults in zeroed: about a
+    // quarter of the process's CPU per frame on end-to-end-1mm (measured, see
+    // docs/viewport.md). Keep freed memory in the heap instead. Process-wide, set
+    // once; MICROSIM_VIEWPORT_MALLOC=0 leaves glibc's defaults (for comparison).
+    if (static bool tuned = false; !tuned && qEnvironmentVariable("MICROSIM_VIEWPORT_MALLOC") != QLatin1String("0")) {
+        mallopt(M_MMAP_THRESHOLD, 16 * 1024 * 1024);
+        mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
+        mallopt(M_TOP_PAD, 16 * 1024 * 1024);
+        tuned = true;
+    }
+#endif
     // The shading effect is GLSL 3.30 for Qt3D's OpenGL renderer (see scene_effect.h).
     qputenv("QT3D_RENDERER", "opengl");
     d->window = new Qt3DExtras::Qt3DWindow(nullptr, Qt3DRender::API::OpenGL);
@@ -175,8 +202,9 @@ ViewportWidget::ViewportWidget(QWidget* parent) : QWidget(parent), d(std::make_u
         *cam = new Qt3DRender::QCamera(d->root);
     d->graph = std::make_unique<viewport::StereoFrameGraph>(d->window, d->cameras, backgroundColour());
     d->effect = new viewport::SceneEffect(viewport::SceneEffect::Shadow::ClosedSurface, d->root);
-    d->openEffect = new viewport::SceneEffect(viewport::SceneEffect::Shadow::OpenSurface, d->root);
     d->innerEffect = new viewport::SceneEffect(viewport::SceneEffect::Shadow::None, d->root);
+    d->capEffect = new viewport::SceneEffect(viewport::SceneEffect::Shadow::ClosedSurface, d->root, false);
+    d->capMaterial = d->capEffect->createMaterial(Qt::black, 0.f, d->root);
     d->window->setActiveFrameGraph(d->graph->root());
 
     auto* frame = new Qt3DLogic::QFrameAction(d->root);
@@ -235,15 +263,23 @@ void ViewportWidget::showSnapshot(const simcore::RenderSnapshot& snapshot)
         if (drawn.topologyRevision != o.topologyRevision || drawn.surfaces.size() != o.surfaces.size() ||
             drawn.colour != o.colour) {
             drawn.surfaces.clear();
+            drawn.shadowCaps.clear();
             for (const simcore::RenderSurface& s : o.surfaces) {
                 auto mesh = std::make_unique<SurfaceMesh>(d->root, d->vesselMaterial(s.tag, o.colour));
                 mesh->setTopology(s.indices);
                 drawn.surfaces.push_back(std::move(mesh));
+                if (s.tag != simcore::SurfaceTag::CutEnd && s.tag != simcore::SurfaceTag::ClampedEnd) continue;
+                const std::vector<std::uint32_t> caps = viewport::boundaryCaps(s.indices);
+                if (caps.empty()) continue;
+                auto cap = std::make_unique<SurfaceMesh>(d->root, d->capMaterial);
+                cap->setTopology(caps);
+                drawn.shadowCaps.push_back(std::move(cap));
             }
             drawn.topologyRevision = o.topologyRevision;
             drawn.colour = o.colour;
         }
         for (auto& s : drawn.surfaces) s->setPositions(o.positions);
+        for (auto& s : drawn.shadowCaps) s->setPositions(o.positions);
         if (firstContent)
             for (std::size_t i = 0; i + 2 < o.positions.size(); i += 3) {
                 d->bounds.extend(Eigen::Vector3d(o.positions[i], o.positions[i + 1], o.positions[i + 2]));
@@ -258,13 +294,14 @@ void ViewportWidget::showSnapshot(const simcore::RenderSnapshot& snapshot)
 
     for (const simcore::RenderThread& t : snapshot.threads) {
         DrawnThread& drawn = d->threads[t.name];
-        const std::size_t n = t.points.size() / 3;
         if (!drawn.tube) drawn.tube = std::make_unique<SurfaceMesh>(d->root, d->material(t.colour ? toColour(*t.colour) : threadColour()));
         if (t.points != drawn.points) {
-            const viewport::TubeGeometry g = viewport::buildTube(t.points, float(t.radius_mm), kThreadSides);
-            if (n != drawn.pointCount) drawn.tube->setTopology(g.indices);
+            const std::vector<float> line =
+                viewport::simplifyPolyline(t.points, kThreadTolerance * float(t.radius_mm), kThreadMaxSpan);
+            const viewport::TubeGeometry g = viewport::buildTube(line, float(t.radius_mm), kThreadSides);
+            if (line.size() / 3 != drawn.pointCount) drawn.tube->setTopology(g.indices);
             drawn.tube->setPositions(g.positions);
-            drawn.pointCount = n;
+            drawn.pointCount = line.size() / 3;
             drawn.points = t.points;
         }
         if (t.needle) {
@@ -452,7 +489,7 @@ void ViewportWidget::updateCameras()
     d->graph->setClearColour(viewport::SceneEffect::shade(backgroundColour(), up, towardsEye, kTowardsLight, 1.f));
     const QColor shadow =
         viewport::SceneEffect::shade(backgroundColour(), up, towardsEye, kTowardsLight, viewport::SceneEffect::kShadowLamp);
-    for (viewport::SceneEffect* e : {d->effect, d->openEffect, d->innerEffect}) {
+    for (viewport::SceneEffect* e : {d->effect, d->innerEffect, d->capEffect}) {
         e->setLight(kTowardsLight);
         e->setShadowPlane(d->matZ, shadow);
     }
