@@ -1,4 +1,4 @@
-// `microsim-cli bench collision [--json] [--steps N] [--brute-every N] [--variant 3k|10k|scene|scene-10k|all]
+// `microsim-cli bench collision [--json] [--steps N] [--brute-every N] [--variant expert|expert-10k|3k|10k|scene|scene-10k|all] [--windows S,S,..] [--window-steps N]
 //  [--engines fcl-aabb,fcl-obbrss,brute-force] [--vessel-margin MM]` (microsim always runs)
 //
 // Per step of a deforming two-vessel scene: refit time, each query's time and the
@@ -36,6 +36,11 @@ QString machineName()
     return QStringLiteral("unknown");
 }
 
+// Simulated s of each window's first step. The expert's phases (3k vessels): approach
+// from 0, drive 3.535 s, catch 7.627 s, extract 10.840 s; the pull starts past 15 s,
+// beyond what recording can afford (docs/collision.md).
+const std::vector<double> kExpertWindows{3.45, 4.3, 14.0};
+
 double median(std::vector<double> v)
 {
     if (v.empty()) return 0;
@@ -60,6 +65,8 @@ struct VariantResult {
     int mismatches = 0;
     int borderline = 0;  // FCL counts that differ only within kBand of the reach
     double movedA = 0, movedB = 0;  // mean vessel nodes moved per step
+    int steps = 0;                  // timed steps
+    QString description;            // recorded runs: scene, autopilot, windows
 };
 
 VariantResult runVariant(const QString& name, Scene& scene, int steps, int bruteEvery, const QStringList& engines,
@@ -79,10 +86,19 @@ VariantResult runVariant(const QString& name, Scene& scene, int steps, int brute
         out.engines.push_back({makeBruteForceEngine(scene), bruteEvery, {}, {}, {}, {}, 0});
 
     using clock = std::chrono::steady_clock;
-    for (int k = 0; k < steps; ++k) {
-        scene.advance(k + 1);
-        out.movedA += double(scene.movedA.size()) / steps;
-        out.movedB += double(scene.movedB.size()) / steps;
+    int timed = 0;  // steps timed so far (recorded runs skip their windows' lead frames)
+    for (int frame = 0; frame < steps; ++frame) {
+        scene.advance(frame + 1);
+        if (scene.lead) {
+            // The step before a window: the trees follow the jump from the previous
+            // window untimed, so that the window's first step refits only its own motion.
+            double unused = 0;
+            for (auto& r : out.engines) r.engine->run(Refit, scene, unused);
+            continue;
+        }
+        const int k = timed++;
+        out.movedA += double(scene.movedA.size());
+        out.movedB += double(scene.movedB.size());
         long reference[PhaseCount] = {}, bandLo[PhaseCount] = {}, bandHi[PhaseCount] = {};
         double referenceClosest = 0;
         for (std::size_t e = 0; e < out.engines.size(); ++e) {
@@ -130,12 +146,20 @@ VariantResult runVariant(const QString& name, Scene& scene, int steps, int brute
             r.totalNoSwept.push_back(total - swept);
         }
     }
+    out.steps = timed;
+    out.movedA /= std::max(timed, 1);
+    out.movedB /= std::max(timed, 1);
     return out;
 }
 
 int run(const BenchArgs& args)
 {
     int steps = 200, bruteEvery = 50;
+    // The expert's windows (simulated s of each window's first step; phases in
+    // docs/collision.md): approach and grasp of the needle's first bite, the needle
+    // through vessel a's wall, the thread pull.
+    std::vector<double> windowStarts = kExpertWindows;
+    int windowSteps = 100;
     QString variant = QStringLiteral("all");
     // microsim always runs: it is the reference the others are checked against.
     QStringList engines{QStringLiteral("microsim"), QStringLiteral("fcl-aabb"), QStringLiteral("fcl-obbrss"),
@@ -148,15 +172,19 @@ int run(const BenchArgs& args)
         else if (a == QLatin1String("--brute-every") && hasValue) bruteEvery = args.args[++i].toInt();
         else if (a == QLatin1String("--variant") && hasValue) variant = args.args[++i];
         else if (a == QLatin1String("--engines") && hasValue) engines = args.args[++i].split(QLatin1Char(','));
+        else if (a == QLatin1String("--windows") && hasValue) {
+            windowStarts.clear();
+            for (const QString& t : args.args[++i].split(QLatin1Char(','))) windowStarts.push_back(t.toDouble());
+        } else if (a == QLatin1String("--window-steps") && hasValue) windowSteps = args.args[++i].toInt();
         else if (a == QLatin1String("--vessel-margin") && hasValue) setMicrosimVesselMargin(args.args[++i].toDouble());
         else {
-            err << "usage: microsim-cli bench collision [--json] [--steps N] [--brute-every N] [--variant 3k|10k|scene|scene-10k|all] [--engines fcl-aabb,fcl-obbrss,brute-force] [--vessel-margin MM]\n";
+            err << "usage: microsim-cli bench collision [--json] [--steps N] [--brute-every N] [--variant expert|expert-10k|3k|10k|scene|scene-10k|all] [--windows S,S,..] [--window-steps N] [--engines fcl-aabb,fcl-obbrss,brute-force] [--vessel-margin MM]\n";
             return 2;
         }
     }
-    const QStringList variants{"3k", "10k", "scene", "scene-10k", "all"};
-    if (steps < 1 || bruteEvery < 1 || !variants.contains(variant)) {
-        err << "bench collision: --steps and --brute-every must be >= 1, --variant 3k, 10k, scene, scene-10k or all\n";
+    const QStringList variants{"expert", "expert-10k", "3k", "10k", "scene", "scene-10k", "all"};
+    if (steps < 1 || bruteEvery < 1 || windowSteps < 1 || windowStarts.empty() || !variants.contains(variant)) {
+        err << "bench collision: --steps, --window-steps and --brute-every must be >= 1, --windows a list of times, --variant expert, expert-10k, 3k, 10k, scene, scene-10k or all\n";
         return 2;
     }
 
@@ -172,15 +200,36 @@ int run(const BenchArgs& args)
         Scene s(big);
         results.push_back(runVariant(QStringLiteral("10k"), s, steps, bruteEvery, engines, err));
     }
-    // The shipped scene's stages themselves, the forceps taking and lifting vessel
-    // a's wall (grasp-lift closes its jaws at 2.9 s): the motion the stage really sees.
-    for (const auto& [name, nodes] : {std::pair{QStringLiteral("scene"), 0}, std::pair{QStringLiteral("scene-10k"), 10000}}) {
-        if (!(variant == name || (all && nodes == 0))) continue;
-        const RecordedRun run = recordRun(QStringLiteral("end-to-end-1mm"), QStringLiteral("grasp-lift"), 2.8, steps + 1, nodes);
-        err << "bench collision: " << run.description << "\n";
+    // The shipped scene's stages themselves: the motion the collision stage really
+    // sees. `expert`: the stitch autopilot's windows (the main variant); `scene`:
+    // the forceps taking and lifting vessel a's wall (grasp-lift closes its jaws at 2.9 s).
+    struct Recorded {
+        QString name, autopilot;
+        std::vector<RecordWindow> windows;
+        int nodes;
+        bool inAll;
+    };
+    std::vector<RecordWindow> expertWindows;
+    for (double t : windowStarts) expertWindows.push_back({t, windowSteps});
+    const std::vector<Recorded> recorded{
+        {QStringLiteral("expert"), QStringLiteral("expert"), expertWindows, 0, true},
+        {QStringLiteral("expert-10k"), QStringLiteral("expert"), expertWindows, 10000, false},
+        {QStringLiteral("scene"), QStringLiteral("grasp-lift"), {{2.801, steps}}, 0, true},
+        {QStringLiteral("scene-10k"), QStringLiteral("grasp-lift"), {{2.801, steps}}, 10000, false}};
+    for (const Recorded& rv : recorded) {
+        if (!(variant == rv.name || (all && rv.inAll))) continue;
+        const auto t0 = std::chrono::steady_clock::now();
+        const RecordedRun run = recordRun(QStringLiteral("end-to-end-1mm"), rv.autopilot, rv.windows, rv.nodes);
+        err << "bench collision: " << rv.name << ": " << run.description << " (recorded in "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s)\n";
         Scene s(run.frames, run.triangles);
-        results.push_back(runVariant(name, s, std::min<int>(steps, int(run.frames.size()) - 1), bruteEvery, engines, err));
+        results.push_back(runVariant(rv.name, s, s.frameCount() - 1, bruteEvery, engines, err));
+        results.back().description = run.description;
     }
+    // The main variant first.
+    std::stable_sort(results.begin(), results.end(), [](const VariantResult& a, const VariantResult& b) {
+        return a.name.startsWith(QLatin1String("expert")) && !b.name.startsWith(QLatin1String("expert"));
+    });
     int mismatches = 0;
     for (const auto& v : results) mismatches += v.mismatches;
 
@@ -191,7 +240,8 @@ int run(const BenchArgs& args)
                                         {"vesselTriangles", v.vesselTriangles}, {"threadSegments", v.threadSegments},
                                         {"forcepsTriangles", v.forcepsTriangles}, {"mismatches", v.mismatches},
                                         {"borderline", v.borderline}, {"movedNodesA", v.movedA},
-                                        {"movedNodesB", v.movedB}});
+                                        {"movedNodesB", v.movedB}, {"steps", v.steps},
+                                        {"source", v.description}});
             for (const auto& r : v.engines) {
                 auto row = [&](const QString& phase, double ms, qint64 contacts) {
                     QJsonObject o{{"variant", v.name}, {"engine", r.engine->name()}, {"phase", phase}, {"ms", ms}, {"steps", r.steps}};

@@ -157,6 +157,7 @@ void Scene::advance(int k)
     prevNeedle.swap(needle);
     if (frames_) {
         const RecordedFrame& f = (*frames_)[std::min<std::size_t>(std::size_t(k), frames_->size() - 1)];
+        lead = f.lead;
         auto take = [](const std::vector<Vec3>& src, std::vector<Vec3>& pos, const std::vector<Vec3>& prev,
                        std::vector<std::int32_t>& moved) {
             pos = src;

@@ -36,6 +36,7 @@ struct RecordedFrame {
     std::vector<Vec3> needle, thread;  // needle polygon tip first, thread nodes from the swage, mm
     std::array<simcore::Pose, 2> pose; // instrument tool frames
     std::array<double, 2> jaw{1.0, 1.0};
+    bool lead = false;                 // the step before a recording window: replayed untimed
 };
 
 struct Scene {
@@ -47,6 +48,10 @@ struct Scene {
     // previous step's vessel and needle positions for the swept queries, and lists
     // the vessel nodes whose positions changed.
     void advance(int k);
+    // The frame advance() showed is a window's lead (recorded runs only): the
+    // engines refit on it untimed and run no queries.
+    bool lead = false;
+    int frameCount() const { return frames_ ? static_cast<int>(frames_->size()) : 0; }
 
     static constexpr double dt = 1e-3;           // s, one simulation step
     static constexpr double threadRadius = 0.01; // mm, 10-0 nylon (0.02 mm diameter)
