@@ -63,6 +63,7 @@ private slots:
     void cleanRunIsValid();
     void lagBeyondTheLimitInvalidates();
     void numericalRecoveryInvalidatesAndKeepsTheShapeFinite();
+    void threadRecoveryInvalidatesAndKeepsTheLastGoodThread();
 };
 
 void TstAttemptValidity::cleanRunIsValid()
@@ -117,6 +118,66 @@ void TstAttemptValidity::numericalRecoveryInvalidatesAndKeepsTheShapeFinite()
     QVERIFY(!has(sim.invalidReasons(), "lag"));
     for (const ObjectNodes& o : sim.objectNodes())
         for (const Vec3& x : o.positions) QVERIFY(x.allFinite());
+}
+
+void TstAttemptValidity::threadRecoveryInvalidatesAndKeepsTheLastGoodThread()
+{
+    // The needle holder holding the loaded needle is reported at a NaN position
+    // from 0.2 s on: the thread follows the needle there, the suture stage undoes
+    // each such step and keeps the thread it had before.
+    SceneDef scene = oneVessel();
+    InstrumentObjectDef h;
+    h.name = "needle_holder_right";
+    h.hand = Instrument::Right;
+    h.tool = defaultNeedleHolderDef();
+    h.tool.name = h.name;
+    h.restPose = {Vec3(0.3, 1.4, 1.5), kTipDown};
+    scene.instruments.push_back(h);
+    SutureObjectDef sd;
+    sd.suture.length_mm = 20.0;
+    sd.swage_mm = Vec3(0.3, 1.4, 1.5);
+    sd.direction = Vec3(0.0, 1.0, 0.0);
+    sd.needleSide = Vec3(-1.0, 0.0, -1.0);
+    sd.heldBy = h.name;
+    scene.suture = sd;
+    scene.interactions.push_back({"needle_holder_right", "suture"});
+    const double kNaN = std::numeric_limits<double>::quiet_NaN();
+    const Pose rest = h.restPose;
+    ScriptDef script;
+    script.instruments.push_back({Instrument::Right,
+                                  {Keyframe{0.0, rest, 0.0}, Keyframe{0.2, rest, 0.0}, Keyframe{0.201, Pose{Vec3(kNaN, 1.4, 1.5), kTipDown}, 0.0},
+                                   Keyframe{0.3, Pose{Vec3(kNaN, 1.4, 1.5), kTipDown}, 0.0}}});
+    ScriptedSource source(script);
+    SourceFeed feed({&source});
+    SimulationOptions o;
+    Simulation sim(scene, o, feed);
+    auto needleNodes = [&] {
+        for (const ObjectNodes& n : sim.objectNodes())
+            if (n.name == "suture") return std::vector<Vec3>(n.positions.begin(), n.positions.begin() + sd.suture.needleEdges + 1);
+        return std::vector<Vec3>{};
+    };
+    const std::vector<Vec3> before = needleNodes();
+    QCOMPARE(before.size(), std::size_t(sd.suture.needleEdges + 1));
+    int firstRecoveryStep = -1;
+    sim.setEventSink([&](const StepContext& ctx, std::span<const SimEvent> added) {
+        for (const SimEvent& e : added)
+            if (e.type == "numerical_recovery" && firstRecoveryStep < 0) firstRecoveryStep = int(ctx.step);
+    });
+    sim.run();
+    // The first bad sample is the first recovery (not a later step's fallout), and it is the thread's.
+    const auto rec = std::find_if(sim.events().begin(), sim.events().end(), [](const SimEvent& e) { return e.type == "numerical_recovery"; });
+    QVERIFY(rec != sim.events().end());
+    QCOMPARE(rec->text("object"), std::string("suture"));
+    QVERIFY2(rec->t > 0.2 - 1e-9 && rec->t < 0.203, qPrintable(QString::number(rec->t)));
+    QVERIFY(!sim.valid());
+    QVERIFY(has(sim.invalidReasons(), "numerical_recovery"));
+    for (const ObjectNodes& n : sim.objectNodes())
+        for (const Vec3& x : n.positions) QVERIFY2(x.allFinite(), n.name.c_str());
+    // The needle is rigid in the holder that stood still until the glitch: it is
+    // still where the holder held it, to rounding.
+    const std::vector<Vec3> after = needleNodes();
+    for (std::size_t i = 0; i < before.size(); ++i)
+        QVERIFY2((after[i] - before[i]).norm() < 1e-6, qPrintable(QString("needle node %1 moved %2 mm").arg(i).arg((after[i] - before[i]).norm())));
 }
 
 QTEST_GUILESS_MAIN(TstAttemptValidity)

@@ -292,16 +292,46 @@ void SutureStage::fillOutput(const StepContext& ctx, SutureOutput& out)
     }
 }
 
+bool SutureStage::finiteState() const
+{
+    for (int p = 0; p < suture_.pieceCount(); ++p)
+        for (const Vec3& x : suture_.positions(p))
+            if (!x.allFinite()) return false;
+    if (!suture_.hasNeedle(0)) return true;
+    const NeedlePose n = suture_.needlePose(0);
+    return n.position.allFinite() && n.orientation.coeffs().allFinite();
+}
+
 void SutureStage::step(const StepContext& ctx)
 {
     SutureOutput& out = out_.current();
     out.events.clear();
+    backup_.suture = suture_;
+    backup_.holds = holds_;
+    backup_.pierceIds = pierceIds_;
+    backup_.pierceLog = pierceLog_;
     updateEnvironment(ctx);
     updateHands(ctx, out);
     addPierces(ctx, out);
     passHoles();
     suture_.step(ctx.dt_s);
-    fillOutput(ctx, out);
+    if (finiteState()) {
+        fillOutput(ctx, out);
+        return;
+    }
+    // Never hand a non-finite thread on (as the tissue stage does with its
+    // shape): the step is undone, grasps and pierces included, the last good
+    // state is published again without its pull on the tissue, and the attempt
+    // is unfit for assessment. The tool that caused it (a non-finite pose, say)
+    // meets the same state next step.
+    suture_ = backup_.suture;
+    holds_ = backup_.holds;
+    pierceIds_ = backup_.pierceIds;
+    pierceLog_ = backup_.pierceLog;
+    out = out_.previous();
+    out.events.clear();
+    out.tissueForces.clear();
+    out.events.push_back(SimEvent{ctx.time_s, "numerical_recovery", {}}.with("object", name_));
 }
 
 std::vector<SutureStage::Pierce> SutureStage::pierces() const

@@ -56,6 +56,7 @@ private:
     NeedlePose currentNeedlePose() const;
     // The scene's pre-pierced walls (SutureObjectDef::prePierced), at reset.
     void prePierce();
+    bool finiteState() const;
 
     SutureObjectDef def_;
     Hands hands_;
@@ -69,6 +70,15 @@ private:
     std::vector<int> pierceIds_;
     std::vector<Pierce> pierceLog_;  // t, vessel, entering of each pierceIds_ entry
     DoubleBuffered<SutureOutput> out_;
+    // The stage as it was before this step: a step that leaves a non-finite node
+    // or needle pose is undone to it (numerical_recovery).
+    struct Backup {
+        Suture suture;
+        std::array<Hold, kInstrumentCount> holds;
+        std::vector<int> pierceIds;
+        std::vector<Pierce> pierceLog;
+    };
+    Backup backup_;
 };
 
 }  // namespace simcore

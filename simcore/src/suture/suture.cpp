@@ -917,6 +917,15 @@ Suture::Suture(const SutureDef& def, const Vec3& swage, const Vec3& direction, c
 Suture::~Suture() = default;
 Suture::Suture(Suture&&) noexcept = default;
 Suture& Suture::operator=(Suture&&) noexcept = default;
+Suture::Suture(const Suture& other) : d(other.d ? std::make_unique<Impl>(*other.d) : nullptr) {}
+Suture& Suture::operator=(const Suture& other)
+{
+    if (this == &other) return *this;
+    if (!other.d) d.reset();
+    else if (d) *d = *other.d;  // reuses this copy's buffers: cheap when done every step
+    else d = std::make_unique<Impl>(*other.d);
+    return *this;
+}
 
 const SutureDef& Suture::def() const { return d->def; }
 int Suture::pieceCount() const { return int(d->pieces.size()); }

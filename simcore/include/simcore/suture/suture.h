@@ -108,6 +108,9 @@ public:
     ~Suture();
     Suture(Suture&&) noexcept;
     Suture& operator=(Suture&&) noexcept;
+    // A full copy (state, constraints, caches): what a stage rolls back to.
+    Suture(const Suture& other);
+    Suture& operator=(const Suture& other);
 
     const SutureDef& def() const;
 
