@@ -62,6 +62,10 @@ std::unique_ptr<simcore::Autopilot> readStitch(const JsonReader& o)
     d.biteWalls = o.number(QStringLiteral("bite_walls"), d.biteWalls, 0.5, 20.0);
     d.entryError_deg = o.number(QStringLiteral("entry_error_deg"), d.entryError_deg, -59.0, 59.0);
     d.backWall = o.boolean(QStringLiteral("back_wall"), d.backWall);
+    d.breakThread = o.boolean(QStringLiteral("break_thread"), d.breakThread);
+    d.breakGrasp_mm = o.number(QStringLiteral("break_grasp_mm"), d.breakGrasp_mm, 0.5, 20.0);
+    d.breakReach_mm = o.number(QStringLiteral("break_reach_mm"), d.breakReach_mm, 0.05, 2.0);
+    d.breakPull_mm = o.number(QStringLiteral("break_pull_mm"), d.breakPull_mm, 0.1, 50.0);
     d.lumenDepth_mm = o.number(QStringLiteral("lumen_depth_mm"), d.lumenDepth_mm, 0.01, 1.0);
     d.wallClearance_mm = o.number(QStringLiteral("wall_clearance_mm"), d.wallClearance_mm, 0.01, 5.0);
     d.approachArc_mm = o.number(QStringLiteral("approach_arc_mm"), d.approachArc_mm, 0.01, 5.0);
@@ -74,6 +78,7 @@ std::unique_ptr<simcore::Autopilot> readStitch(const JsonReader& o)
     d.maxPull_mm = o.number(QStringLiteral("max_pull_mm"), d.maxPull_mm, 1.0, 200.0);
     d.safeRadius_mm = o.number(QStringLiteral("safe_radius_mm"), d.safeRadius_mm, 0.5, 50.0);
     d.waitOut_mm = o.number(QStringLiteral("wait_out_mm"), d.waitOut_mm, 0.01, 50.0);
+    d.waitAlong_mm = o.number(QStringLiteral("wait_along_mm"), d.waitAlong_mm, 0.01, 50.0);
     d.stitch_s = o.number(QStringLiteral("stitch_s"), d.stitch_s, 1.0, 3600.0);
     d.moveSpeed_mm_per_s = o.number(QStringLiteral("move_speed_mm_per_s"), d.moveSpeed_mm_per_s, 0.01, 100.0);
     d.driveSpeed_mm_per_s = o.number(QStringLiteral("drive_speed_mm_per_s"), d.driveSpeed_mm_per_s, 0.01, 20.0);

@@ -13,6 +13,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace simcore;
@@ -250,6 +251,7 @@ private slots:
     void obliqueNoviceEntersAtItsAngle();
     void bigBiteNoviceBitesWide();
     void backWallNoviceCatchesTheFarWall();
+    void breakNoviceBreaksTheThreadBetweenTheHands();
 };
 
 void TstStitchAutopilot::badDefinitionsAreRefused()
@@ -294,6 +296,8 @@ void TstStitchAutopilot::expertStitchesAtThreeAngles()
         QCOMPARE(countType(r.events, "thread_break"), 0);
         QCOMPARE(countType(r.events, "thread_slid_out"), 0);
         QCOMPARE(countType(r.events, "tissue_tear"), 0);
+        // The two instruments' shafts stay apart (a never-event of the exercise).
+        QCOMPARE(countType(r.events, "instrument_collision"), 0);
         QVERIFY(r.invalid.empty());
     }
 }
@@ -380,6 +384,41 @@ void TstStitchAutopilot::backWallNoviceCatchesTheFarWall()
     QVERIFY2(c[0].angle < 10.0, qPrintable(describe(c)));
     // The far wall is the opposite side of A: its crossings lie below the axis.
     QVERIFY(c[2].point.z() < -0.3 && c[3].point.z() < -0.4);
+}
+
+void TstStitchAutopilot::breakNoviceBreaksTheThreadBetweenTheHands()
+{
+    // The expert's stitch and pull, then the needle holder takes the thread
+    // breakGrasp_mm behind the swage and the hands pull apart: 10-0 nylon breaks
+    // at 25 % stretch of that span, i.e. at the knot-pull strength, 0.235 N.
+    const SceneDef scene = endToEnd();
+    StitchDef def = quick(StitchDef{});
+    def.angles_deg = {0.0};
+    def.breakThread = true;
+    const Run r = run(scene, def, StitchAutopilot::Phase::Ready);
+    QVERIFY(std::any_of(r.history.begin(), r.history.end(), [](const auto& h) { return h.phase == StitchAutopilot::Phase::Break; }));
+    checkStitch(crossings(r, 0), scene, def.biteWalls * 0.125, 10.0);
+    QCOMPARE(countType(r.events, "thread_break"), 1);
+    const auto brk = std::find_if(r.events.begin(), r.events.end(), [](const SimEvent& e) { return e.type == "thread_break"; });
+    // The rule fires in the first step beyond the strength: at 6 mm/s apart on a
+    // 4 mm span the stretch grows by 0.15 % (1.4 mN) per 1 ms step.
+    const double strength_n = scene.suture->suture.breakingTension_uN * 1e-6;
+    QVERIFY2(brk->number("tension_n") >= strength_n && brk->number("tension_n") < strength_n + 0.003,
+             qPrintable(QString("break at %1 N").arg(brk->number("tension_n"))));
+    // It broke between the two hands, after the holder took the thread (not the needle).
+    QCOMPARE(countType(r.events, "grasp", "instrument", "needle_holder_right"), 1);
+    const auto grasp = std::find_if(r.events.begin(), r.events.end(), [](const SimEvent& e) {
+        return e.type == "grasp" && e.text("instrument") == "needle_holder_right";
+    });
+    QCOMPARE(grasp->text("object"), std::string("suture"));
+    QVERIFY(grasp->t < brk->t);
+    // No other never-event: the needle stays in the forceps, the tissue whole, the shafts apart.
+    QCOMPARE(countType(r.events, "needle_drop"), 0);
+    QCOMPARE(countType(r.events, "tissue_tear"), 0);
+    QCOMPARE(countType(r.events, "thread_slid_out"), 0);
+    QCOMPARE(countType(r.events, "instrument_collision"), 0);
+    QCOMPARE(countType(r.events, "grasp", "instrument", "forceps_left"), 1);
+    QVERIFY(r.invalid.empty());
 }
 
 QTEST_GUILESS_MAIN(TstStitchAutopilot)

@@ -29,10 +29,11 @@ void validate(const StitchDef& d)
                         {d.wallClearance_mm, "wallClearance_mm"}, {d.approachArc_mm, "approachArc_mm"},
                         {d.clearance_mm, "clearance_mm"}, {d.emerge_mm, "emerge_mm"}, {d.catchFromTip_mm, "catchFromTip_mm"},
                         {d.catchReach_mm, "catchReach_mm"}, {d.swageClearance_mm, "swageClearance_mm"}, {d.tail_mm, "tail_mm"},
-                        {d.maxPull_mm, "maxPull_mm"}, {d.safeRadius_mm, "safeRadius_mm"}, {d.waitOut_mm, "waitOut_mm"},
+                        {d.maxPull_mm, "maxPull_mm"}, {d.safeRadius_mm, "safeRadius_mm"}, {d.waitOut_mm, "waitOut_mm"}, {d.waitAlong_mm, "waitAlong_mm"},
                         {d.moveSpeed_mm_per_s, "moveSpeed_mm_per_s"},
                         {d.driveSpeed_mm_per_s, "driveSpeed_mm_per_s"}, {d.turnSpeed_deg_per_s, "turnSpeed_deg_per_s"},
                         {d.extractSpeed_mm_per_s, "extractSpeed_mm_per_s"}, {d.pullSpeed_mm_per_s, "pullSpeed_mm_per_s"},
+                        {d.breakGrasp_mm, "breakGrasp_mm"}, {d.breakReach_mm, "breakReach_mm"}, {d.breakPull_mm, "breakPull_mm"},
                         {d.jaw_s, "jaw_s"}, {d.readyHold_s, "readyHold_s"}, {d.stitch_s, "stitch_s"},
                         {d.sampleRate_hz, "sampleRate_hz"}})
         positive(v, f);
@@ -331,7 +332,10 @@ void StitchAutopilot::startPhase(double t, const Simulation& sim)
         case Phase::Drive: phase_ = Phase::Catch; break;
         case Phase::Catch: phase_ = Phase::Extract; break;
         case Phase::Extract: phase_ = Phase::Pull; break;
-        case Phase::Pull: phase_ = Phase::Ready; break;
+        case Phase::Pull:
+            phase_ = def_.breakThread && stitch_ + 1 == int(def_.angles_deg.size()) ? Phase::Break : Phase::Ready;
+            break;
+        case Phase::Break: phase_ = Phase::Ready; break;
         case Phase::Ready:
             if (stitch_ + 1 < int(def_.angles_deg.size())) ++stitch_, phase_ = Phase::HandBack;
             else phase_ = Phase::Done;
@@ -363,26 +367,49 @@ void StitchAutopilot::startPhase(double t, const Simulation& sim)
     const Pose driverRest = instrumentOn(scene, def_.driver, "StitchDef.driver").restPose;
     const Pose catcherRest = instrumentOn(scene, def_.catcher, "StitchDef.catcher").restPose;
     // The line the vessels lie along, and where the idle forceps waits: out of
-    // the needle holder's way, further out from that line than its rest pose.
+    // the needle holder's way, further out from that line than its rest pose and
+    // along it toward B. The holder's shaft leans back over A while it drives
+    // (its needle turns about that line, so the shaft never points toward B),
+    // and the scene's rest pose points it across the field: waiting back toward
+    // A, or beside the cut, put the forceps under it.
     const Vec3 axisO = 0.5 * (A.cut + B.cut), axisD = (A.axis - B.axis).normalized();
     Pose catcherWait = catcherRest;
     {
         Vec3 r = catcherRest.position_mm - axisO;
         r -= axisD * axisD.dot(r);
-        catcherWait.position_mm += def_.waitOut_mm * r.normalized() - def_.waitOut_mm * axisD;
+        catcherWait.position_mm += def_.waitOut_mm * r.normalized() + def_.waitAlong_mm * axisD;
+    }
+
+    // Where the free needle holder waits (after the hand-over, and for the
+    // hand-back): out from the vessels' line like the forceps, and turned half a
+    // turn about the vertical if its rest pose points its shaft across the field.
+    // The scene's rest pose is where it was loaded with the needle; going back
+    // there put its 20 mm shaft across the forceps holding the needle over B.
+    Pose driverPark = driverRest;
+    {
+        Vec3 r = driverRest.position_mm - axisO;
+        r -= axisD * axisD.dot(r);
+        const Vec3 out = r.normalized();
+        driverPark.position_mm += def_.waitOut_mm * out;
+        Vec3 shaft = -(driverRest.orientation * Vec3::UnitX());
+        shaft -= axisD * axisD.dot(shaft);
+        if (shaft.dot(out) < 0.0) {
+            const Quat half(Eigen::AngleAxisd(kPi, Vec3::UnitZ()));
+            driverPark.orientation = (half * driverRest.orientation).normalized();
+        }
     }
 
     switch (phase_) {
     case Phase::HandBack: {
         // The forceps brings the needle back to where the holder took it first;
         // the holder closes on it (the forceps lets go as it does) and the forceps withdraws.
-        const Pose n0 = compose(driverRest, needleInTool_[drv]);
+        const Pose n0 = compose(driverPark, needleInTool_[drv]);
         const Pose nowN = asPose(needleNow(sim, nodes));
         const Pose high{n0.position_mm + Vec3(0.0, 0.0, 3.0), n0.orientation};
         const Pose toolFromNeedle = inverse(needleInTool_[cat]);
         plan.move(cat, compose(high, toolFromNeedle), 0.0, moveTime(nowN.position_mm, high.position_mm, def_.moveSpeed_mm_per_s));
         plan.move(cat, compose(n0, toolFromNeedle), 0.0, moveTime(high.position_mm, n0.position_mm, def_.moveSpeed_mm_per_s));
-        plan.move(drv, driverRest, 1.0, 0.2);
+        plan.move(drv, driverPark, 1.0, 0.2);
         plan.jaw(drv, 0.0, def_.jaw_s);
         plan.jaw(cat, 1.0, def_.jaw_s);
         const Pose c = plan.last(cat).pose;
@@ -392,9 +419,16 @@ void StitchAutopilot::startPhase(double t, const Simulation& sim)
         break;
     }
     case Phase::Approach: {
-        // The idle forceps steps out of the way first.
-        if ((plan.last(cat).pose.position_mm - catcherWait.position_mm).norm() > 1e-6)
-            plan.move(cat, catcherWait, 1.0, moveTime(plan.last(cat).pose.position_mm, catcherWait.position_mm, def_.moveSpeed_mm_per_s));
+        // The idle forceps steps out of the way first, over the top: going
+        // straight took its jaws through the holder's shaft where it leaves the field.
+        if ((plan.last(cat).pose.position_mm - catcherWait.position_mm).norm() > 1e-6) {
+            const Vec3 up(0.0, 0.0, 2.0 * def_.clearance_mm);
+            const Pose from = plan.last(cat).pose;
+            const Pose a{from.position_mm + up, from.orientation}, b{catcherWait.position_mm + up, catcherWait.orientation};
+            plan.move(cat, a, 1.0, moveTime(from.position_mm, a.position_mm, def_.moveSpeed_mm_per_s));
+            plan.move(cat, b, 1.0, moveTime(a.position_mm, b.position_mm, def_.moveSpeed_mm_per_s));
+            plan.move(cat, catcherWait, 1.0, moveTime(b.position_mm, catcherWait.position_mm, def_.moveSpeed_mm_per_s));
+        }
         // The holder has the needle: remember how, from the state.
         const Pose nowN = asPose(needleNow(sim, nodes));
         needleInTool_[drv] = compose(inverse(plan.last(drv).pose), nowN);
@@ -508,8 +542,9 @@ void StitchAutopilot::startPhase(double t, const Simulation& sim)
         needleInTool_[cat] = compose(inverse(plan.last(cat).pose), n);
         const Pose h = plan.last(drv).pose;
         const Pose back{h.position_mm - h.orientation * Vec3(2.0, 0.0, 0.0), h.orientation};
+        // It waits there until the pull has taken the forceps away: going around
+        // now crossed the forceps' shaft, which points out past the stitch.
         plan.move(drv, back, 1.0, moveTime(h.position_mm, back.position_mm, def_.moveSpeed_mm_per_s));
-        plan.around(drv, driverRest, 1.0, axisO, axisD, def_.safeRadius_mm, def_.moveSpeed_mm_per_s);
         // How far the needle is out: arc from the tip to the point nearest B's exit hole.
         const double arcOut = needleArcLength(scene.suture->suture) + def_.swageClearance_mm;
         double outNow = 0.0;
@@ -548,8 +583,52 @@ void StitchAutopilot::startPhase(double t, const Simulation& sim)
         }
         break;
     }
+    case Phase::Break: {
+        plan.around(drv, driverPark, 1.0, axisO, axisD, def_.safeRadius_mm, def_.moveSpeed_mm_per_s);
+        // The novice's error: the free needle holder takes the thread
+        // breakGrasp_mm behind the swage, jaws across it from above, and the two
+        // hands move apart along the thread until the span between them breaks.
+        const std::vector<Vec3>& x = nodesOf(nodes, scene.suture->name, "StitchDef");
+        std::size_t k = std::size_t(scene.suture->suture.needleEdges);
+        for (double arc = 0.0; k + 2 < x.size() && arc < def_.breakGrasp_mm; ++k) arc += (x[k + 1] - x[k]).norm();
+        const Vec3 g = x[k];
+        const Vec3 along = (x[k + 1] - x[k - 1]).normalized();  // away from the needle
+        Vec3 down = -Vec3::UnitZ() - along * along.dot(-Vec3::UnitZ());
+        down = down.norm() > 0.3 ? Vec3(down.normalized()) : Vec3(along.unitOrthogonal());
+        Eigen::Matrix3d m;
+        m.col(0) = down;
+        m.col(1) = along;
+        m.col(2) = down.cross(along);
+        const Quat q(m);
+        const Pose grasp{g + def_.breakReach_mm * down, q};
+        const Pose pre{grasp.position_mm - def_.clearance_mm * down, q};
+        const Pose from = plan.last(drv).pose;
+        const Pose lift{from.position_mm + Vec3(0.0, 0.0, def_.clearance_mm), from.orientation};
+        plan.move(drv, lift, 1.0, moveTime(from.position_mm, lift.position_mm, def_.moveSpeed_mm_per_s));
+        plan.move(drv, pre, 1.0, moveTime(lift.position_mm, pre.position_mm, def_.moveSpeed_mm_per_s));
+        plan.move(drv, grasp, 1.0, moveTime(pre.position_mm, grasp.position_mm, 0.5 * def_.moveSpeed_mm_per_s));
+        plan.jaw(drv, 0.0, def_.jaw_s);
+        // Apart: each hand half the way, the holder toward B, the forceps (with the needle) away.
+        const Pose h0 = plan.last(drv).pose, c0 = plan.last(cat).pose;
+        const Vec3 half = 0.5 * def_.breakPull_mm * along;
+        const double dur = def_.breakPull_mm / def_.pullSpeed_mm_per_s;
+        const int n = std::max(1, int(std::ceil(dur / kKeyDt)));
+        plan.holdAll(plan.t);
+        for (int i = 1; i <= n; ++i) {
+            const double f = double(i) / n;
+            plan.put(drv, plan.t + dur * f, Pose{h0.position_mm + f * half, h0.orientation}, 0.0);
+            plan.put(cat, plan.t + dur * f, Pose{c0.position_mm - f * half, c0.orientation}, 0.0);
+        }
+        plan.t += dur;
+        plan.holdAll(plan.t);
+        break;
+    }
     case Phase::Ready: {
-        const double until = std::max(t + def_.readyHold_s, def_.stitch_s * (stitch_ + 1));
+        // The free holder goes around the vessels to its park pose (now the
+        // forceps and the needle are out at the end of the pull).
+        if ((plan.last(drv).pose.position_mm - driverPark.position_mm).norm() > 1e-6)
+            plan.around(drv, driverPark, 1.0, axisO, axisD, def_.safeRadius_mm, def_.moveSpeed_mm_per_s);
+        const double until = std::max(plan.t + def_.readyHold_s, def_.stitch_s * (stitch_ + 1));
         plan.holdAll(until);
         plan.t = until;
         break;

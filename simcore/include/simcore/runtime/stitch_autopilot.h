@@ -12,7 +12,9 @@
 //
 // The novices are the same program with one parameter wrong: entryError_deg
 // (oblique entry), biteWalls (too big a bite), backWall (the tip is driven on
-// through A's far wall before it crosses the gap).
+// through A's far wall before it crosses the gap), breakThread (after the last
+// pull the free needle holder takes the thread behind the swage and the two
+// hands pull that span apart until it breaks).
 #include <simcore/runtime/autopilot.h>
 #include <simcore/tracker/script_def.h>
 
@@ -35,6 +37,13 @@ struct StitchDef {
     double biteWalls = 2.5;            // entry distance from each cut plane, in wall thicknesses of vessel A (dimensionless)
     double entryError_deg = 0.0;       // tilt of the needle's path at A's entry from the surface normal, toward the cut, deg
     bool backWall = false;             // drive the tip on through A's far wall before crossing the gap (the novice's catch)
+    bool breakThread = false;          // after the last stitch's pull, break the thread between the two hands (the novice's break)
+    double breakGrasp_mm = 4.0;        // break: arc of thread behind the swage where the needle holder takes it, mm
+    double breakReach_mm = 0.6;        // break: the holder's closed tip lies this far beyond the thread, mm
+    // break: how far the two hands move apart once the holder has the thread, mm.
+    // 10-0 nylon breaks at 25 % stretch (SutureDef::breakingTension_uN over
+    // axialStiffness_uN): 1 mm on the default 4 mm span, the rest takes up slack.
+    double breakPull_mm = 5.0;
     double lumenDepth_mm = 0.1;        // radial depth the tip reaches past a lumen face before it turns, mm
     double wallClearance_mm = 0.3;     // back-wall path: how far below A's far outer surface the tip goes, mm
     double approachArc_mm = 0.5;       // the approach ends with this length of the entry arc above the wall, mm
@@ -48,7 +57,8 @@ struct StitchDef {
     double tail_mm = 3.0;              // thread left behind A's entry hole when the pull stops, mm
     double maxPull_mm = 40.0;          // the pull stops after this distance even if the tail is longer, mm
     double safeRadius_mm = 3.5;        // tools going around the vessels keep their tips this far from the axis, mm
-    double waitOut_mm = 2.0;           // the idle forceps waits this much further out (and back toward A) than its rest pose, mm
+    double waitOut_mm = 2.0;           // the idle forceps waits this much further out from the vessels' line than its rest pose, mm
+    double waitAlong_mm = 6.0;         // and this far from it along the line toward B (out of the holder's shaft's sweep), mm
     double moveSpeed_mm_per_s = 4.0;   // free tool moves, mm/s
     double driveSpeed_mm_per_s = 0.6;  // needle tip speed in and near tissue, mm/s
     double turnSpeed_deg_per_s = 120;  // needle rotation while its tip crosses the lumen and the gap, deg/s
@@ -67,7 +77,7 @@ void validate(const StitchDef& def);
 
 class StitchAutopilot final : public Autopilot {
 public:
-    enum class Phase : std::uint8_t { HandBack, Approach, Drive, Catch, Extract, Pull, Ready, Done };
+    enum class Phase : std::uint8_t { HandBack, Approach, Drive, Catch, Extract, Pull, Ready, Done, Break };
     explicit StitchAutopilot(const StitchDef& def);
     void samplesFor(double t, const Simulation& sim, std::vector<TrackerSample>& out) override;
     double end_s() const override;
