@@ -1,4 +1,7 @@
-# microsim_add_test(tst_name SOURCES ... [LIBS ...] LABEL module [GUI] [TIMEOUT s])
+# microsim_add_test(tst_name SOURCES ... [LIBS ...] LABEL module [GUI] [TIMEOUT s] [ARGS ...])
+#
+# ARGS are passed to the test executable (e.g. QtTest function names, so that one
+# long test file can be split into ctest entries that run in parallel).
 #
 # One call per tst_<thing>.cpp. GUI tests (anything that opens a window or a Qt3D
 # scene) run under xvfb-run: Qt3D crashes on the offscreen platform but works on
@@ -8,7 +11,7 @@
 find_program(XVFB_RUN xvfb-run)
 
 function(microsim_add_test name)
-    cmake_parse_arguments(T "GUI" "LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+    cmake_parse_arguments(T "GUI" "LABEL;TIMEOUT" "SOURCES;LIBS;ARGS" ${ARGN})
     if(NOT T_LABEL)
         message(FATAL_ERROR "microsim_add_test(${name}): LABEL is required")
     endif()
@@ -38,9 +41,9 @@ function(microsim_add_test name)
         endif()
         add_test(NAME ${name}
                  COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24 +extension GLX"
-                         $<TARGET_FILE:${name}>)
+                         $<TARGET_FILE:${name}> ${T_ARGS})
     else()
-        add_test(NAME ${name} COMMAND ${name})
+        add_test(NAME ${name} COMMAND ${name} ${T_ARGS})
         set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT QT_QPA_PLATFORM=offscreen)
     endif()
     set_tests_properties(${name} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT})

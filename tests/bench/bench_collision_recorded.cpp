@@ -28,6 +28,7 @@ const char* stitchPhaseName(simcore::StitchAutopilot::Phase p)
     case P::Catch: return "catch";
     case P::Extract: return "extract";
     case P::Pull: return "pull";
+    case P::Break: return "break";
     case P::Ready: return "ready";
     case P::Done: return "done";
     }

@@ -121,6 +121,32 @@ QJsonObject runPilot(const QString& pilot, const QStringList& extra = {})
     return parseJson(r);
 }
 
+// A shipped autopilot cut to its first stitch (written into dir): a novice's one error
+// shows in one stitch, and three would triple the run time.
+QString firstStitchOnly(const QString& pilot, const QTemporaryDir& dir)
+{
+    QFile in(QStringLiteral(MICROSIM_SOURCE_DIR "/curriculum/autopilot/") + pilot + QStringLiteral(".json"));
+    if (!in.open(QIODevice::ReadOnly)) qFatal("cannot read %s", qPrintable(in.fileName()));
+    QJsonObject o = QJsonDocument::fromJson(in.readAll()).object();
+    o.insert("stitches", QJsonArray{o.value("stitches").toArray().first()});
+    const QString path = dir.filePath(pilot + QStringLiteral(".json"));
+    QFile out(path);
+    if (!out.open(QIODevice::WriteOnly)) qFatal("cannot write %s", qPrintable(path));
+    out.write(QJsonDocument(o).toJson());
+    return path;
+}
+
+// Never-events every attempt is checked for besides its stitch metrics. Tears are only
+// reported: the shipped scene's pull tears vessel B today (a known defect, see
+// docs/runtime.md), in the expert's run too.
+void checkNoOtherNeverEvent(const QJsonObject& m)
+{
+    QCOMPARE(m.value("needle_drops").toInt(), 0);
+    QCOMPARE(m.value("instrument_collisions").toInt(), 0);
+    if (m.value("tissue_tears").toInt() > 0)
+        qWarning("known defect: %d tissue tears, max strain %.3f", m.value("tissue_tears").toInt(), m.value("max_tissue_strain").toDouble());
+}
+
 // Checks the run's stitch metrics against the stitches found from its events.
 void checkAgainstEvents(const QJsonObject& run)
 {
@@ -172,7 +198,7 @@ void TstAnastomosis::expertStitchesPerpendicularAtTheBite()
         for (double b : numbers(m, key)) QVERIFY2(b > 0.2 && b < 0.42, qPrintable(QString("%1 %2 mm").arg(key).arg(b)));
     QCOMPARE(m.value("back_wall_catches").toInt(), 0);
     QCOMPARE(m.value("thread_breaks").toInt(), 0);
-    QCOMPARE(m.value("needle_drops").toInt(), 0);
+    checkNoOtherNeverEvent(m);
     QVERIFY(run.value("valid").toBool());
     checkAgainstEvents(run);
 }
@@ -183,12 +209,15 @@ void TstAnastomosis::eachNoviceIsFlaggedByItsMetric_data()
     QTest::newRow("oblique") << "novice-oblique";
     QTest::newRow("big bite") << "novice-big-bite";
     QTest::newRow("back wall") << "novice-back-wall";
+    QTest::newRow("break") << "novice-break";
 }
 
 void TstAnastomosis::eachNoviceIsFlaggedByItsMetric()
 {
     QFETCH(QString, pilot);
-    const QJsonObject run = runPilot(pilot);
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QJsonObject run = runPilot(firstStitchOnly(pilot, dir));
     const QJsonObject m = run.value("metrics").toObject();
     // The never-events, and the expert's bite (2.5 wall thicknesses of 0.125 mm).
     const bool oblique = [&] {
@@ -205,8 +234,8 @@ void TstAnastomosis::eachNoviceIsFlaggedByItsMetric()
     QCOMPARE(oblique, pilot == "novice-oblique");
     QCOMPARE(bigBite, pilot == "novice-big-bite");
     QCOMPARE(backWall, pilot == "novice-back-wall");
-    QVERIFY(!broke);
-    QCOMPARE(m.value("needle_drops").toInt(), 0);
+    QCOMPARE(broke, pilot == "novice-break");
+    checkNoOtherNeverEvent(m);
     checkAgainstEvents(run);
 }
 

@@ -32,6 +32,18 @@ bool taut(const std::vector<Vec3>& x, const std::vector<double>& rest, int from,
     return (x[to] - x[from]).norm() >= reach;
 }
 
+// A span with less slack than this (relative to its reach) is laid as a tent: the
+// sweeps below converge at a rate of about the slack, so a thread pulled nearly straight
+// through two holes would cost thousands of passes.
+constexpr double kTentSlack = 1e-3;
+
+bool nearlyTaut(const std::vector<Vec3>& x, const std::vector<double>& rest, int from, int to)
+{
+    double reach = 0.0;
+    for (int i = from; i < to; ++i) reach += rest[i];
+    return (x[to] - x[from]).norm() >= (1.0 - kTentSlack) * reach;
+}
+
 // The least-squares answer to a taut span: straight between the pins, every edge
 // stretched by the same factor.
 void layStraight(std::vector<Vec3>& x, const std::vector<double>& rest, int from, int to)
@@ -44,6 +56,40 @@ void layStraight(std::vector<Vec3>& x, const std::vector<double>& rest, int from
         along += rest[i - 1];
         x[i] = x0 + (along / reach) * span;
     }
+}
+
+// Pins closer than the edges reach, by a little: the run's edges in two straight legs
+// meeting at an apex (the triangle of the two legs' lengths and the pins' distance),
+// every edge exact. The apex leans the way the run already bulges.
+bool layTent(std::vector<Vec3>& x, const std::vector<double>& rest, int from, int to)
+{
+    double reach = 0.0;
+    for (int i = from; i < to; ++i) reach += rest[i];
+    const Vec3 p0 = x[from], p1 = x[to];
+    const double dist = (p1 - p0).norm();
+    if (!(dist > 0.0)) return false;
+    // The split nearest half the reach: the legs' lengths l1 + l2 = reach.
+    int apex = from + 1;
+    double l1 = rest[from];
+    while (apex + 1 < to && l1 + rest[apex] <= 0.5 * reach) l1 += rest[apex++];
+    const double l2 = reach - l1;
+    if (std::abs(l1 - l2) >= dist) return false;
+    const Vec3 u = (p1 - p0) / dist;
+    Vec3 bulge = Vec3::Zero();
+    for (int i = from + 1; i < to; ++i) bulge += x[i] - p0;
+    bulge -= u * u.dot(bulge);
+    const Vec3 w = bulge.norm() > 1e-12 * reach ? Vec3(bulge.normalized()) : Vec3(u.unitOrthogonal());
+    // Apex at distance l1 from p0 and l2 from p1.
+    const double along = (l1 * l1 - l2 * l2 + dist * dist) / (2.0 * dist);
+    const double off = std::sqrt(std::max(0.0, l1 * l1 - along * along));
+    const Vec3 top = p0 + along * u + off * w;
+    const Vec3 d1 = (top - p0) / l1, d2 = (p1 - top) / l2;
+    double s = 0.0;
+    for (int i = from + 1; i < apex; ++i) x[i] = p0 + (s += rest[i - 1]) * d1;
+    x[apex] = top;
+    s = 0.0;
+    for (int i = apex + 1; i < to; ++i) x[i] = top + (s += rest[i - 1]) * d2;
+    return true;
 }
 
 // oneSidedOnly: sweep only the runs with a single pinned neighbour (free tails),
@@ -69,9 +115,7 @@ void sweepRuns(std::vector<Vec3>& x, const std::vector<double>& rest, const std:
         auto down = [&](int from, int to) {
             for (int i = from; i >= to; --i) x[i] = x[i + 1] + rest[i] * unitOr(x[i] - x[i + 1], Vec3::UnitX());
         };
-        if (left && right && taut(x, rest, a - 1, b + 1)) {
-            layStraight(x, rest, a - 1, b + 1);
-        } else if (left && right) {
+        auto fabrik = [&] {
             for (int pass = 0; pass < 4000; ++pass) {
                 if (pass == 50) {
                     // A chain folded onto one line stays on it under these
@@ -85,6 +129,12 @@ void sweepRuns(std::vector<Vec3>& x, const std::vector<double>& rest, const std:
                 down(b, a);
                 if (std::abs((x[a] - x[a - 1]).norm() / rest[a - 1] - 1.0) < 1e-8) break;
             }
+        };
+        if (left && right) {
+            if (taut(x, rest, a - 1, b + 1))
+                layStraight(x, rest, a - 1, b + 1);
+            else if (!(nearlyTaut(x, rest, a - 1, b + 1) && layTent(x, rest, a - 1, b + 1)))
+                fabrik();
         } else if (left) {
             up(a, b);
         } else if (right) {
