@@ -73,6 +73,8 @@ struct TieRun {
     double holeDistance = 1e9;       // mm, farthest of the two holes (as the first step put them) from the thread at 0.5 s
     double holeOffset = 0;           // mm, farthest hole from the scene's pre-pierced point
     double edgeErrorWound = 0;       // largest edge error until the winding ends
+    double shortGraspArc = -1;       // mm from the needle tip where the wound instrument took the thread
+    double threadLength = 0;         // mm, needle tip to the tail's end (rest lengths)
 };
 
 // Turns of the thread (from node `from` to node `to`) about the line through
@@ -118,6 +120,8 @@ TieRun tie(const KnotTyingDef& def, double duration_s = 0.0)
     sim.setEventSink([&](const StepContext& ctx, std::span<const SimEvent> added) {
         for (const auto& e : added) {
             r.grasps += e.type == "grasp";
+            if (e.type == "grasp" && e.text("instrument") == scene.instruments[static_cast<int>(def.wrapHand)].name)
+                r.shortGraspArc = e.number("arc_mm", -1);
             r.breaks += e.type == "thread_break";
             if (verbose() && (e.type == "grasp" || e.type == "release" || e.type == "thread_break"))
                 std::printf("  t=%.3f %s %s arc %.3f\n", ctx.time_s, e.type.c_str(), e.text("instrument").c_str(), e.number("arc_mm", -1));
@@ -127,8 +131,10 @@ TieRun tie(const KnotTyingDef& def, double duration_s = 0.0)
         for (const auto& on : nodes)
             if (on.name == "suture") x = &on.positions;
         if (!x) return;
-        if (rest.empty())
+        if (rest.empty()) {
             for (std::size_t i = 0; i + 1 < x->size(); ++i) rest.push_back(((*x)[i + 1] - (*x)[i]).norm());
+            for (double l : rest) r.threadLength += l;
+        }
         for (std::size_t i = 0; i + 1 < x->size() && i < rest.size(); ++i)
             r.maxEdgeError = std::max(r.maxEdgeError, std::abs(((*x)[i + 1] - (*x)[i]).norm() / rest[i] - 1.0));
         // Where the first step put the thread through each wall; half a second
@@ -183,6 +189,42 @@ TieRun tie(const KnotTyingDef& def, double duration_s = 0.0)
             monitor.update(recogniseKnot(*x, Vec3(0.3, 0.2, 1.0)));
             ++r.monitored;
         }
+        // KNOT_RING: where the long end's turn is on the wound jaws and how near
+        // it is to the short end's strand (hole A to the end), every 20 steps.
+        if (std::getenv("KNOT_RING") && ctx.step % 20 == 0) {
+            const Pose& jaws = ctx.instruments[static_cast<int>(def.wrapHand)].pose;
+            const Pose& hand = ctx.instruments[1 - static_cast<int>(def.wrapHand)].pose;
+            int hole = 0, held = 0;
+            double dh = 1e9, dg = 1e9;
+            const Vec3 holeAt = scene.suture->prePierced.back().point_mm;
+            for (int i = 0; i < int(x->size()); ++i) {
+                if (((*x)[i] - holeAt).norm() < dh) dh = ((*x)[i] - holeAt).norm(), hole = i;
+                if (((*x)[i] - hand.position_mm).norm() < dg) dg = ((*x)[i] - hand.position_mm).norm(), held = i;
+            }
+            const double tr = turnsAbout(*x, hole, held, jaws.position_mm, jaws.orientation * Vec3::UnitX());
+            // Where along the jaws the ring is: tool-frame x of the long strand's points nearest the axis.
+            double bestR = 1e9, bx = 0;
+            for (int i = std::min(hole, held); i <= std::max(hole, held); ++i) {
+                const Vec3 q = toToolFrame(jaws, (*x)[i]);
+                const double r = std::hypot(q.y(), q.z());
+                if (r < bestR) bestR = r, bx = q.x();
+            }
+            int holeA = 0;
+            double da = 1e9;
+            for (int i = 0; i < int(x->size()); ++i)
+                if (((*x)[i] - scene.suture->prePierced.front().point_mm).norm() < da) da = ((*x)[i] - scene.suture->prePierced.front().point_mm).norm(), holeA = i;
+            double dmin = 1e9;
+            int si = 0, li = 0;
+            for (int i = holeA; i < int(x->size()); ++i)
+                for (int j = std::min(hole, held); j <= std::max(hole, held); ++j)
+                    if (((*x)[i] - (*x)[j]).norm() < dmin) dmin = ((*x)[i] - (*x)[j]).norm(), si = i, li = j;
+            const Vec3 cq = toToolFrame(jaws, (*x)[si]);
+            std::printf("  contact d %.3f S node %d (from end %d) long node %d at tool (%.2f %.2f %.2f) holeA %d\n", dmin, si, int(x->size()) - 1 - si, li,
+                        cq.x(), cq.y(), cq.z(), holeA);
+            const Vec3 e = toToolFrame(jaws, x->back());
+            std::printf("  ring t=%.3f det %lld turns %.2f nearest r %.2f at x %.2f; end at (%.2f %.2f %.2f); hole %d held %d\n", ctx.time_s,
+                        knotDeterminant(*x, Vec3(0.3, 0.2, 1.0)), tr, bestR, bx, e.x(), e.y(), e.z(), hole, held);
+        }
         if (false) {
             const InstrumentState& st = ctx.instruments[1];
             double best = 1e9;
@@ -229,6 +271,12 @@ TieRun tie(const KnotTyingDef& def, double duration_s = 0.0)
         if (on.name == "suture") r.thread = on.positions;
     r.slipped = monitor.slipped();
     if (verbose()) {
+        for (double cd : {0.05, 0.1, 0.2, 0.4, 0.8}) {
+            KnotParams kp;
+            kp.contactDistance_mm = cd;
+            const KnotResult k = recogniseKnot(r.thread, Vec3(0.3, 0.2, 1.0), kp);
+            std::printf("final contact %.2f: %s throws %d det %lld rec %d loop %.3f\n", cd, k.label.c_str(), k.throws, k.determinant, int(k.recognised), k.loopLength_mm);
+        }
         std::printf("thread:");
         for (const auto& p : r.thread) std::printf(" %.3f,%.3f,%.3f", p.x(), p.y(), p.z());
         std::printf("\n");
@@ -313,25 +361,36 @@ void TstKnotTying::windsTheLongEndAroundTheJaws()
     QCOMPARE(r.turns > 0, winding > 0);
 }
 
-// The whole single throw: reach, take the short end, draw it back through the
-// turns, pull tight, let go, a second of rest. Known defect: the knot does not
-// form yet (see docs/suture.md, Knot tying).
+// The whole single throw: reach, take the short end at its very end, draw it
+// back through the turn, pull the long end tight, let go, rest. The closed
+// thread is a trefoil (determinant 3, view-independent) from 200 random views
+// 1.5 s after both hands let go (the 1 s settle included). Known defect: the
+// knot stays loose, its strands do not touch, so the recogniser finds no
+// throw cluster and does not call it "single" (docs/suture.md, Knot tying).
 void TstKnotTying::tiesASingleThrow()
 {
-    const TieRun r = tie(program({{1, 1}}));
+    KnotTyingDef d = program({{1, 1}});
+    const TieRun r = tie(d);
     QCOMPARE(r.breaks, 0);
     QCOMPARE(r.grasps, 2);
+    // The tail's end lies crumpled on the mat: the grasp rule takes the end
+    // node between the jaws, not the crumple's point nearest the tips (0.6 mm
+    // from the end before), so no free end is left for the turn to slip over.
+    QVERIFY2(r.threadLength - r.shortGraspArc < 0.15,
+             qPrintable(QString("short end taken %1 mm from its end").arg(r.threadLength - r.shortGraspArc)));
+    QVERIFY2(r.maxEdgeError < 1e-6, qPrintable(QString("edge error %1").arg(r.maxEdgeError)));
     std::mt19937_64 rng(4242);
     std::normal_distribution<double> g(0.0, 1.0);
-    int correct = 0;
+    int knotted = 0, correct = 0;
     for (int v = 0; v < 200; ++v) {
         const Vec3 dir = Vec3(g(rng), g(rng), g(rng)).normalized();
+        knotted += knotDeterminant(r.thread, dir) == 3;
         const KnotResult k = recogniseKnot(r.thread, dir);
         correct += k.label == "single" && k.throws == 1 && k.recognised;
     }
-    QEXPECT_FAIL("", "the short end is not yet drawn through the turns: no knot forms (docs/suture.md, Knot tying)", Continue);
+    QCOMPARE(knotted, 200);
+    QEXPECT_FAIL("", "the knot is tied but loose: no strand contact, so no throw is recognised (docs/suture.md, Knot tying)", Continue);
     QCOMPARE(correct, 200);
-    QVERIFY2(r.maxEdgeError < 1e-6, qPrintable(QString("edge error %1").arg(r.maxEdgeError)));
 }
 
 QTEST_GUILESS_MAIN(TstKnotTying)

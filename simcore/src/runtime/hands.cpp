@@ -26,10 +26,27 @@ ThreadTarget threadTarget(const Hand& hand, const InstrumentState& st, const Sut
     if (!hand.def || !st.valid) return out;
     if (hand.touchesSuture) {
         for (int p = 0; p < static_cast<int>(suture.pieces.size()); ++p) {
-            const auto hit = selectThreadPoint(hand.def->tool, st.pose, st.jaw, suture.pieces[p]);
+            const auto& piece = suture.pieces[p];
+            const auto hit = selectThreadPoint(hand.def->tool, st.pose, st.jaw, piece);
             if (!hit) continue;
             out.piece = p;
             out.grasp = *hit;
+            // A free end between the jaws is what the surgeon took: the node
+            // between them nearest the end (within kEndReach_mm), not a point
+            // of the loose tail nearer the tips, which would leave it hanging.
+            constexpr double kEndReach_mm = 0.3;
+            double arc = 0.0;
+            for (int i = static_cast<int>(piece.size()) - 1; i >= 1 && arc <= kEndReach_mm; --i) {
+                const Vec3 q = toToolFrame(st.pose, piece[i]);
+                if (betweenJaws(hand.def->tool, st.jaw, q)) {
+                    out.grasp.segment = i - 1;
+                    out.grasp.t = 1.0;
+                    out.grasp.point = piece[i];
+                    out.grasp.contact_tool = Vec3(q.x(), q.y(), 0.0);
+                    break;
+                }
+                arc += (piece[i] - piece[i - 1]).norm();
+            }
             out.target = (p == 0 && suture.needlePresent && hit->segment < suture.needleEdges) ? GraspTarget::Needle
                                                                                               : GraspTarget::Thread;
             return out;

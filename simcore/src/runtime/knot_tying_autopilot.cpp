@@ -279,21 +279,25 @@ void KnotTyingAutopilot::planReach(const Simulation& sim, int k, double t0)
     wrap_.keyframes.push_back({t, Pose{drawn, reachQ}, 0.0});
     work_.keyframes.push_back({t, Pose{workFollow.position_mm + def_.wrapRadius_mm * hold, workNow.orientation}, 0.0});
 
-    // Apart along the stitch, the ends crossing over it, until the straight path
-    // between the hands through the holes is the thread between them less the slack.
+    // Tighten: the wound instrument keeps the short end where the draw left it
+    // and the working hand draws the long end back over the stitch until the
+    // path hand-hole-hole-jaws is the thread between them less the slack. The
+    // pierce points let the thread slide freely; pulling the short end too
+    // (both hands apart) slid the thread through the holes until the knot was
+    // drawn into the far hole and undone there.
     double length = 0.0;
     for (int i = aim_.longNode; i < aim_.shortNode; ++i) length += (x[i + 1] - x[i]).norm();
     const Vec3 c = aim_.stitch + def_.pullHeight_mm * z;
     auto path = [&](double a) {
-        const Vec3 hWork = c + a * u, hWrap = c - a * u;
-        return (hWork - aim_.longExit).norm() + (aim_.longExit - aim_.shortExit).norm() + (aim_.shortExit - hWrap).norm();
+        const Vec3 hWork = c + a * u;
+        return (hWork - aim_.longExit).norm() + (aim_.longExit - aim_.shortExit).norm() + (aim_.shortExit - drawn).norm();
     };
     double lo = 0.0, hi = length;
     for (int it = 0; it < 60; ++it) {
         const double m = 0.5 * (lo + hi);
         (path(m) < length - def_.slack_mm ? lo : hi) = m;
     }
-    const Pose wrapEnd{c - lo * u, reachQ};
+    const Pose wrapEnd{drawn, reachQ};
     const Pose workEnd{c + lo * u, workNow.orientation};
     t += def_.tighten_s;
     wrap_.keyframes.push_back({t, wrapEnd, 0.0});

@@ -38,7 +38,7 @@ struct KnotTyingDef {
     double pitch_deg = 35.0;                  // jaws tipped down toward the short end (reach the mat, keep the loop up), degrees
     double reachOpening = 0.6;                // jaw opening when reaching for the short end (0..1)
     double drawBack_mm = 1.2;                 // the short end drawn back past where the turns were, mm
-    double slack_mm = 0.6;                    // thread left between the hands' straight path and its length when tight, mm
+    double slack_mm = 2.0;                    // thread left between the straight path hand-holes-jaws and its length when tight, mm
     double pullHeight_mm = 0.4;               // hands above the stitch when the throw is tight, mm
     double approachHeight_mm = 0.8;           // working hand pauses this far above the long end, mm
     double liftAway_mm = 2.0;                 // both hands rise this far after letting go, mm
