@@ -2,6 +2,10 @@
 // replaces them stays within the tolerance, so the tube is where the thread is.
 #include <ui/viewport/shadow_cap.h>
 #include <ui/viewport/tube_geometry.h>
+#include <ui/viewport/vessel_lod.h>
+
+#include <curriculum/scene_loader.h>
+#include <simcore/tissue/vessel_builder.h>
 
 #include <QtTest>
 
@@ -17,6 +21,10 @@ private slots:
     void tubeHasARingPerVertex();
     void annulusGetsTwoOppositeCaps();
     void closedSurfaceGetsNoCap();
+    void allRingsReproduceTheBuildersSurfaces();
+    void ringPlanKeepsEndsAndSpacing();
+    void lumenCutCoversEverySightLine();
+    void lumenPlugsFaceTheirOpening();
 };
 
 namespace {
@@ -166,6 +174,137 @@ void TstViewportGeometry::closedSurfaceGetsNoCap()
     const std::vector<std::uint32_t> tetrahedron = {0, 2, 1, 0, 1, 3, 1, 2, 3, 2, 0, 3};
     QVERIFY(ui::viewport::boundaryCaps(tetrahedron).empty());
     QVERIFY(ui::viewport::boundaryCaps({}).empty());
+}
+
+namespace {
+
+// vessel_b of end-to-end-1mm (58 rings, 26 around, 6 mm: rings 0.105 mm apart): ring
+// 0 (clamped, open) at x = 6.1, axis -x, the cut end at x = 0.1.
+struct EndToEndVessel {
+    curriculum::LoadedScene scene = curriculum::loadScene(QStringLiteral("end-to-end-1mm"));
+    simcore::RenderObject object = simcore::restSnapshot(scene.def).objects.at(1);
+    const simcore::VesselDef& def() const { return scene.def.vessels.at(1).vessel; }
+};
+
+const std::vector<std::uint32_t>& indicesOf(const simcore::RenderObject& o, simcore::SurfaceTag tag)
+{
+    for (const auto& s : o.surfaces)
+        if (s.tag == tag) return s.indices;
+    static const std::vector<std::uint32_t> none;
+    return none;
+}
+
+Eigen::Vector3f at(const std::vector<float>& p, std::uint32_t i) { return {p[3 * i], p[3 * i + 1], p[3 * i + 2]}; }
+
+}  // namespace
+
+void TstViewportGeometry::allRingsReproduceTheBuildersSurfaces()
+{
+    // With every ring drawn the bands are the builder's triangles, in its order and
+    // winding: the numbering and winding assumed for the coarse bands are the builder's.
+    EndToEndVessel v;
+    QVERIFY(ui::viewport::isRingTube(v.object));
+    const auto plan = ui::viewport::planRings(v.object, {0.f, 0.f});
+    QCOMPARE(int(plan.drawn.size()), v.object.rings.rings);
+    const int bands = int(plan.drawn.size()) - 1;
+    QVERIFY(ui::viewport::hullBands(plan, 0, 0, bands) == indicesOf(v.object, simcore::SurfaceTag::Outer));
+    QVERIFY(ui::viewport::hullBands(plan, 1, 0, bands) == indicesOf(v.object, simcore::SurfaceTag::Lumen));
+    // A torn mesh (other triangle counts) is drawn as given.
+    simcore::RenderObject torn = v.object;
+    for (auto& s : torn.surfaces)
+        if (s.tag == simcore::SurfaceTag::Outer) s.indices.resize(s.indices.size() - 3);
+    QVERIFY(!ui::viewport::isRingTube(torn));
+}
+
+void TstViewportGeometry::ringPlanKeepsEndsAndSpacing()
+{
+    EndToEndVessel v;
+    const ui::viewport::RingDetail detail;
+    const auto plan = ui::viewport::planRings(v.object, detail);
+    const int R = v.object.rings.rings;
+    const double spacing = v.def().length_mm / (R - 1);
+    std::vector<bool> kept(std::size_t(R), false);
+    for (int r : plan.drawn) kept[std::size_t(r)] = true;
+    for (int r = 0; r < R; ++r) {
+        const double fromEnd = std::min(r, R - 1 - r) * spacing;
+        if (fromEnd <= detail.fullDetailNearEnds_mm - 1e-3) QVERIFY2(kept[std::size_t(r)], qPrintable(QString::number(r)));
+    }
+    for (std::size_t i = 1; i < plan.drawn.size(); ++i)
+        QVERIFY((plan.drawn[i] - plan.drawn[i - 1]) * spacing <= detail.maxSpacing_mm + 1e-4);
+    // 0.105 mm rings, 0.32 mm allowed: every third ring in the middle 4.4 mm.
+    QVERIFY2(plan.drawn.size() < 0.6 * R, qPrintable(QString::number(plan.drawn.size())));
+}
+
+void TstViewportGeometry::lumenCutCoversEverySightLine()
+{
+    // Brute force: rays from the eye through a grid over the opening at ring 0, into
+    // the straight lumen (a cylinder of the inner radius); where each ray meets the
+    // wall must lie within the drawn lumen. And at the top-down working view the
+    // lumen is cut short (it is what the reduction saves).
+    EndToEndVessel v;
+    const auto plan = ui::viewport::planRings(v.object);
+    const auto& d = v.def();
+    const double ri = d.outerRadius_mm - d.wallThickness_mm;
+    const Eigen::Vector3d opening(6.1, 0, 0), axis(-1, 0, 0);  // into the lumen
+    const int bands = int(plan.drawn.size()) - 1;
+    const double ringSpacing = d.length_mm / (v.object.rings.rings - 1);
+    for (double elevation_deg : {20.0, 35.0, 60.0, 89.0}) {
+        for (double azimuth_deg : {0.0, 30.0}) {
+            const double el = qDegreesToRadians(elevation_deg), az = qDegreesToRadians(azimuth_deg);
+            // The eye 200 mm away, outside the opening (+x side), up by the elevation.
+            const Eigen::Vector3d eye =
+                opening + 200.0 * Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+            const ui::viewport::LumenCut cut = ui::viewport::lumenCut(v.object.positions, plan, {eye.cast<float>()});
+            const double drawnDepth =
+                cut.whole(plan) ? d.length_mm : plan.drawn[std::size_t(cut.fromStart)] * ringSpacing;
+            double deepest = 0;
+            for (int iy = -10; iy <= 10; ++iy)
+                for (int iz = -10; iz <= 10; ++iz) {
+                    const Eigen::Vector3d q = opening + Eigen::Vector3d(0, ri * iy / 10.0, ri * iz / 10.0);
+                    if (q.y() * q.y() + q.z() * q.z() >= ri * ri) continue;
+                    const Eigen::Vector3d dir = (q - eye).normalized();
+                    // q + t dir meets y^2 + z^2 = ri^2 (the lumen), t > 0.
+                    const double a = dir.y() * dir.y() + dir.z() * dir.z(), b = 2 * (q.y() * dir.y() + q.z() * dir.z()),
+                                 c = q.y() * q.y() + q.z() * q.z() - ri * ri;
+                    const double t = (-b + std::sqrt(b * b - 4 * a * c)) / (2 * a);
+                    deepest = std::max(deepest, (t * dir).dot(axis));
+                }
+            QVERIFY2(deepest <= drawnDepth,
+                     qPrintable(QStringLiteral("el %1 az %2: seen %3 mm deep, drawn %4").arg(elevation_deg).arg(azimuth_deg).arg(deepest).arg(drawnDepth)));
+            // Closed form for the line of sight through the opening's centre: D / tan(theta - margin).
+            const double theta = std::acos((opening - eye).normalized().dot(axis));
+            const double expected = 2 * ri / std::tan(theta - 0.07);
+            QVERIFY(std::abs(ui::viewport::visibleLumenDepth(v.object.positions, plan, true, eye.cast<float>(), 0.07f) - expected) <
+                    0.02 * expected + 1e-3);
+            if (elevation_deg > 80) QVERIFY2(drawnDepth < 1.0, qPrintable(QString::number(drawnDepth)));
+            QVERIFY(cut.fromStart <= bands);
+        }
+    }
+}
+
+void TstViewportGeometry::lumenPlugsFaceTheirOpening()
+{
+    EndToEndVessel v;
+    const auto plan = ui::viewport::planRings(v.object);
+    const Eigen::Vector3f above(0.f, 0.f, 200.f);  // top-down: both ends cut short
+    const auto cut = ui::viewport::lumenCut(v.object.positions, plan, {above});
+    QVERIFY(!cut.whole(plan));
+    const auto plugs = ui::viewport::lumenPlugs(plan, cut);
+    const int N = v.object.rings.nodesPerRing;
+    QCOMPARE(int(plugs.size()), 2 * 3 * (N - 2));
+    const auto& p = v.object.positions;
+    const float startRingX = at(p, plan.rings.node(1, plan.drawn[std::size_t(cut.fromStart)], 0)).x();
+    double startArea = 0, endArea = 0;
+    for (std::size_t t = 0; t < plugs.size(); t += 3) {
+        const Eigen::Vector3f a = at(p, plugs[t]), b = at(p, plugs[t + 1]), c = at(p, plugs[t + 2]);
+        const Eigen::Vector3f n = 0.5f * (b - a).cross(c - a);
+        // Ring 0 opens towards +x (x = 6.1), the cut end towards -x (x = 0.1).
+        const bool atStart = std::abs(a.x() - startRingX) < 1e-4f;
+        QVERIFY2((atStart ? n.x() : -n.x()) > 0.f, "a plug faces away from its opening");
+        (atStart ? startArea : endArea) += n.norm();
+    }
+    const double ri = v.def().outerRadius_mm - v.def().wallThickness_mm, polygon = 0.5 * N * ri * ri * std::sin(2 * M_PI / N);
+    QVERIFY(std::abs(startArea - polygon) < 1e-3 * polygon && std::abs(endArea - polygon) < 1e-3 * polygon);
 }
 
 QTEST_GUILESS_MAIN(TstViewportGeometry)

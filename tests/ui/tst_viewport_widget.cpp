@@ -3,6 +3,8 @@
 // rigid parts and cast shadows onto the background.
 #include "viewport_fixture.h"
 
+#include <ui/viewport/vessel_lod.h>
+
 #include <QtTest>
 
 class TstViewportWidget : public QObject {
@@ -14,6 +16,8 @@ private slots:
     void cutEndShowsWallThickness();
     void threadDrawnWhereItLies();
     void vesselShadowClosedAtBothEnds();
+    void reducedVesselLooksLikeFullMesh();
+    void coarseVesselFollowsNodes();
 };
 
 namespace {
@@ -244,6 +248,130 @@ void TstViewportWidget::vesselShadowClosedAtBothEnds()
         QVERIFY2(shadow.lightness() < 0.8 * lit.lightness(),
                  qPrintable(QStringLiteral("end x=%1: shadow %2, lit %3").arg(x).arg(shadow.name(), lit.name())));
     }
+}
+
+namespace {
+
+// Pixels whose channels differ by more than `tol` somewhere.
+int differingPixels(const QImage& a, const QImage& b, int tol)
+{
+    int n = 0;
+    for (int y = 0; y < std::min(a.height(), b.height()); ++y)
+        for (int x = 0; x < std::min(a.width(), b.width()); ++x) {
+            const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
+            if (std::max({std::abs(p.red() - q.red()), std::abs(p.green() - q.green()), std::abs(p.blue() - q.blue())}) > tol) ++n;
+        }
+    return n;
+}
+
+int tissuePixels(const QImage& img)
+{
+    int n = 0;
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x) {
+            const QColor c = img.pixelColor(x, y);
+            if (c.red() > c.green() + 30) ++n;
+        }
+    return n;
+}
+
+}  // namespace
+
+void TstViewportWidget::reducedVesselLooksLikeFullMesh()
+{
+    // end-to-end-1mm: two 58-ring vessels. The reduced mesh (every third ring far from
+    // the ends, the lumen only as deep as the eyes see into each open end) must draw
+    // the same picture as the physics mesh: from above, and looking into the open
+    // clamped ends at the lowest elevations the orbit allows.
+    const curriculum::LoadedScene scene = curriculum::loadScene(QStringLiteral("end-to-end-1mm"));
+    const simcore::RenderSnapshot snap = simcore::restSnapshot(scene.def);
+    ui::ViewportWidget w;
+    QVERIFY(showViewport(w, {800, 600}));
+    w.showSnapshot(snap);
+    struct Named { QString name; std::optional<ui::MicroscopeView> view; };
+    ui::MicroscopeView intoB, intoA;
+    intoB.focus_mm = QVector3D(6.1f, 0, 0);  // vessel_b's ring 0, open towards +x
+    intoB.magnification = 25;
+    intoB.azimuth_deg = 90;
+    intoB.elevation_deg = 20;
+    intoA = intoB;
+    intoA.focus_mm = QVector3D(-6.1f, 0, 0);  // vessel_a's ring 0, open towards -x
+    intoA.azimuth_deg = -90;
+    intoA.elevation_deg = 30;
+    for (const Named& n : {Named{QStringLiteral("top"), std::nullopt}, Named{QStringLiteral("into_b"), intoB},
+                           Named{QStringLiteral("into_a"), intoA}}) {
+        if (n.view) w.setView(*n.view);
+        else w.resetView();
+        w.setReducedVesselMesh(false);
+        const int fullTriangles = w.vesselTriangleCount();
+        const QImage full = captureFrame(w);
+        w.setReducedVesselMesh(true);
+        const int reducedTriangles = w.vesselTriangleCount();
+        const QImage reduced = captureFrame(w);
+        QVERIFY(!full.isNull() && !reduced.isNull());
+        save(full, QStringLiteral("viewport_lod_%1_full.png").arg(n.name));
+        save(reduced, QStringLiteral("viewport_lod_%1_reduced.png").arg(n.name));
+        const int tissue = tissuePixels(full), diff = differingPixels(full, reduced, 24);
+        qInfo("%s: %d of %d tissue pixels differ; %d of %d triangles", qPrintable(n.name), diff, tissue, reducedTriangles,
+              fullTriangles);
+        QVERIFY2(tissue > 5000, qPrintable(QString::number(tissue)));
+        // The kept rings span the same straight tube, so the pictures agree to the pixel
+        // (measured: 0 differ). A lumen cut too shallow shows its plug instead of the
+        // lumen's floor: 3336 pixels differ by > 24 looking into vessel_b's opening with
+        // the cut fixed at one band (checked).
+        QVERIFY2(diff <= tissue / 2000,
+                 qPrintable(QStringLiteral("%1: %2 of %3 tissue pixels differ").arg(n.name).arg(diff).arg(tissue)));
+        if (!n.view)  // from above almost all of the lumen is cut away
+            QVERIFY2(reducedTriangles < fullTriangles / 2,
+                     qPrintable(QStringLiteral("%1 of %2 triangles").arg(reducedTriangles).arg(fullTriangles)));
+        else
+            QVERIFY(reducedTriangles < fullTriangles);
+    }
+    // Deep inside vessel_b's opening at 20 degrees: the lumen's floor 1.8 mm in is
+    // seen through the opening (2 r_i / tan 20 = 2.06 mm), drawn as lumen.
+    w.setView(intoB);
+    const QImage img = captureFrame(w);
+    const double ri = 0.5 - 0.125;
+    const QColor floor = img.pixelColor(w.projectToPixel(simcore::Vec3(6.1 - 1.8, 0, -0.95 * ri)).toPoint());
+    QVERIFY2(floor.red() > floor.green() + 30, qPrintable(floor.name()));
+}
+
+void TstViewportWidget::coarseVesselFollowsNodes()
+{
+    // A node on a ring the reduced mesh skips, pushed sideways (0.8 mm, more than the
+    // radius) with its neighbourhood: the drawn surface goes with it, since it is
+    // spanned by the moved nodes of the rings kept on either side.
+    const curriculum::LoadedScene scene = curriculum::loadScene(QStringLiteral("end-to-end-1mm"));
+    simcore::RenderSnapshot snap = simcore::restSnapshot(scene.def);
+    const simcore::BuiltVessel built = simcore::buildVessel(scene.def.vessels.front().vessel);
+    const auto plan = ui::viewport::planRings(snap.objects.front());
+    const int R = built.layout.rings;
+    int ring = R / 2;
+    while (std::find(plan.drawn.begin(), plan.drawn.end(), ring) != plan.drawn.end()) ++ring;
+    int top = -1;
+    for (int k = 0; k < built.layout.nodesPerRing; ++k) {
+        const int i = built.layout.node(0, ring, k);
+        if (top < 0 || built.mesh.restPositions[i].z() > built.mesh.restPositions[top].z()) top = i;
+    }
+    const simcore::Vec3 rest = built.mesh.restPositions[top];
+    std::vector<float>& p = snap.objects.front().positions;
+    for (std::size_t i = 0; i + 2 < p.size(); i += 3) p[i + 1] += float(0.8 * std::exp(-std::pow((p[i] - rest.x()) / 0.6, 2)));
+    snap.id = 2;
+
+    ui::ViewportWidget w;
+    QVERIFY(showViewport(w, {800, 600}));
+    w.showSnapshot(snap);
+    ui::MicroscopeView v;
+    v.focus_mm = QVector3D(float(rest.x()), 0.4f, 0.f);
+    v.magnification = 20;
+    w.setView(v);
+    QVERIFY(w.reducedVesselMesh());
+    const QImage img = captureFrame(w);
+    save(img, QStringLiteral("viewport_lod_bent.png"));
+    const QColor moved = img.pixelColor(w.projectToPixel(test::nodePosition(p, top)).toPoint());
+    QVERIFY2(looksLikeVessel(moved), qPrintable(moved.name()));
+    const QColor old = img.pixelColor(w.projectToPixel(rest).toPoint());
+    QVERIFY2(!looksLikeVessel(old), qPrintable(old.name()));
 }
 
 QTEST_MAIN(TstViewportWidget)

@@ -33,6 +33,7 @@ public:
     bool setPositions(const std::vector<float>& objectPositions);
 
     Qt3DCore::QEntity* entity() const { return entity_; }
+    int triangleCount() const { return int(localIndices_.size() / 3); }
 
 private:
     Qt3DCore::QEntity* entity_;

@@ -7,6 +7,7 @@
 #include "stereo_frame_graph.h"
 #include "surface_mesh.h"
 #include "tube_geometry.h"
+#include "vessel_lod.h"
 
 #include <Qt3DCore/QEntity>
 #include <Qt3DCore/QTransform>
@@ -69,6 +70,12 @@ struct DrawnObject {
     std::optional<simcore::RenderColour> colour;
     std::vector<std::unique_ptr<SurfaceMesh>> surfaces;
     std::vector<std::unique_ptr<SurfaceMesh>> shadowCaps;  // over the open ends, shadow only
+    // A vessel builder's tube is drawn from a subset of its rings, its lumen only as
+    // deep as the eyes see into the open ends (vessel_lod.h); other meshes as given.
+    std::optional<viewport::RingPlan> plan;
+    viewport::LumenCut cut;
+    SurfaceMesh* lumen = nullptr;  // in surfaces
+    std::unique_ptr<SurfaceMesh> plugs;
 };
 
 struct DrawnThread {
@@ -133,6 +140,35 @@ struct ViewportWidget::Impl {
     QElapsedTimer clock;
     QPoint lastMouse;
     Qt::MouseButtons dragButtons;
+
+    bool viewMoved = false;  // since the lumens were last cut
+    bool reduced = qEnvironmentVariable("MICROSIM_VIEWPORT_LOD") != QLatin1String("0");
+
+    std::vector<Eigen::Vector3f> eyes() const
+    {
+        std::vector<Eigen::Vector3f> out;
+        for (Eye e : {Eye::Centre, Eye::Left, Eye::Right}) {
+            const QVector3D p = camera.eyePosition(e);
+            out.emplace_back(p.x(), p.y(), p.z());
+        }
+        return out;
+    }
+
+    // Re-cuts the drawn lumen for the current eyes and node positions; uploads only
+    // when the cut moved by a band.
+    void cutLumen(DrawnObject& drawn, const std::vector<float>& positions, bool force = false)
+    {
+        if (!drawn.plan || !drawn.lumen) return;
+        const viewport::LumenCut cut = viewport::lumenCut(positions, *drawn.plan, eyes());
+        if (!force && cut == drawn.cut) return;
+        drawn.cut = cut;
+        drawn.lumen->setTopology(viewport::lumenTriangles(*drawn.plan, cut));
+        const std::vector<std::uint32_t> plugs = viewport::lumenPlugs(*drawn.plan, cut);
+        drawn.plugs->entity()->setEnabled(!plugs.empty());
+        if (!plugs.empty()) drawn.plugs->setTopology(plugs);
+        drawn.lumen->setPositions(positions);
+        if (!plugs.empty()) drawn.plugs->setPositions(positions);
+    }
 
     Qt3DRender::QMaterial* material(const QColor& c) { return material(effect, c, true); }
     Qt3DRender::QMaterial* material(viewport::SceneEffect* e, const QColor& c, bool lampLit)
@@ -264,9 +300,18 @@ void ViewportWidget::showSnapshot(const simcore::RenderSnapshot& snapshot)
             drawn.colour != o.colour) {
             drawn.surfaces.clear();
             drawn.shadowCaps.clear();
+            drawn.lumen = nullptr;
+            drawn.plugs.reset();
+            drawn.plan.reset();
+            if (d->reduced && viewport::isRingTube(o)) drawn.plan = viewport::planRings(o);
             for (const simcore::RenderSurface& s : o.surfaces) {
                 auto mesh = std::make_unique<SurfaceMesh>(d->root, d->vesselMaterial(s.tag, o.colour));
-                mesh->setTopology(s.indices);
+                if (drawn.plan && s.tag == simcore::SurfaceTag::Outer)
+                    mesh->setTopology(viewport::hullBands(*drawn.plan, 0, 0, int(drawn.plan->drawn.size()) - 1));
+                else if (drawn.plan && s.tag == simcore::SurfaceTag::Lumen)
+                    drawn.lumen = mesh.get();  // cut below
+                else
+                    mesh->setTopology(s.indices);
                 drawn.surfaces.push_back(std::move(mesh));
                 if (s.tag != simcore::SurfaceTag::CutEnd && s.tag != simcore::SurfaceTag::ClampedEnd) continue;
                 const std::vector<std::uint32_t> caps = viewport::boundaryCaps(s.indices);
@@ -275,10 +320,17 @@ void ViewportWidget::showSnapshot(const simcore::RenderSnapshot& snapshot)
                 cap->setTopology(caps);
                 drawn.shadowCaps.push_back(std::move(cap));
             }
+            if (drawn.lumen) {
+                drawn.plugs = std::make_unique<SurfaceMesh>(d->root, d->vesselMaterial(simcore::SurfaceTag::Lumen, o.colour));
+                d->cutLumen(drawn, o.positions, true);
+            }
             drawn.topologyRevision = o.topologyRevision;
             drawn.colour = o.colour;
+        } else {
+            d->cutLumen(drawn, o.positions);
         }
         for (auto& s : drawn.surfaces) s->setPositions(o.positions);
+        if (drawn.plugs && drawn.plugs->entity()->isEnabled()) drawn.plugs->setPositions(o.positions);
         for (auto& s : drawn.shadowCaps) s->setPositions(o.positions);
         if (firstContent)
             for (std::size_t i = 0; i + 2 < o.positions.size(); i += 3) {
@@ -382,13 +434,41 @@ void ViewportWidget::showSnapshot(const simcore::RenderSnapshot& snapshot)
 }
 
 void ViewportWidget::setSnapshotSource(SnapshotSource* source) { d->source = source; }
+
+void ViewportWidget::setReducedVesselMesh(bool reduced)
+{
+    if (reduced == d->reduced) return;
+    d->reduced = reduced;
+    for (auto& [name, drawn] : d->objects) drawn.topologyRevision = ~std::uint64_t(0);  // rebuilt below
+    showSnapshot(d->shown);
+}
+
+bool ViewportWidget::reducedVesselMesh() const { return d->reduced; }
+
+int ViewportWidget::vesselTriangleCount() const
+{
+    int n = 0;
+    for (const auto& [name, drawn] : d->objects) {
+        for (const auto& s : drawn.surfaces) n += s->triangleCount();
+        if (drawn.plugs && drawn.plugs->entity()->isEnabled()) n += drawn.plugs->triangleCount();
+    }
+    return n;
+}
 const simcore::RenderSnapshot& ViewportWidget::shownSnapshot() const { return d->shown; }
 
 void ViewportWidget::onFrame()
 {
+    bool shownNew = false;
     if (d->source && d->source->newestId() != d->shown.id) {
-        if (d->source->newest(d->shown)) showSnapshot(d->shown);
+        if (d->source->newest(d->shown)) {
+            showSnapshot(d->shown);
+            shownNew = true;
+        }
     }
+    if (d->viewMoved && !shownNew)  // the camera moved over a still scene: what the eyes see into changed
+        for (const simcore::RenderObject& o : d->shown.objects)
+            if (auto it = d->objects.find(o.name); it != d->objects.end()) d->cutLumen(it->second, o.positions);
+    d->viewMoved = false;
     const bool fresh = d->pendingFresh;
     d->pendingFresh = false;
     d->lastCountedId = d->shown.id;
@@ -494,6 +574,7 @@ void ViewportWidget::updateCameras()
         e->setShadowPlane(d->matZ, shadow);
     }
     d->input->setViewAxes(mc.right(), mc.up(), mc.forward());
+    d->viewMoved = true;
     emit viewChanged();
 }
 

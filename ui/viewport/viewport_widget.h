@@ -75,6 +75,14 @@ public:
     // Qt3D nodes in the scene and the frame graph: stable while nothing is added.
     int sceneNodeCount() const;
 
+    // Vessels built as ring tubes are drawn from a subset of their rings and with
+    // only the visible depth of their lumen (vessel_lod.h); off: the physics mesh as
+    // given. On by default; MICROSIM_VIEWPORT_LOD=0 starts with it off (comparisons).
+    void setReducedVesselMesh(bool reduced);
+    bool reducedVesselMesh() const;
+    // Triangles of the vessels' shaded surfaces now drawn (lumen plugs included).
+    int vesselTriangleCount() const;
+
     static QColor colourFor(simcore::SurfaceTag tag);
     static QColor backgroundColour();
     static QColor threadColour();

@@ -18,6 +18,8 @@ RenderObject renderObjectFor(const std::string& name, const MassSpringTemplate& 
         o.positions.push_back(float(p.y()));
         o.positions.push_back(float(p.z()));
     }
+    if (!mesh.grid.empty() && mesh.grid.nodeCount() == state.positions.size())
+        o.rings = RenderRings{mesh.grid.layers, mesh.grid.rings, mesh.grid.around};
     std::map<SurfaceTag, std::size_t> slot;
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
         const SurfaceTag tag = mesh.triangleTags[t];

@@ -21,6 +21,21 @@ struct RenderSurface {
 // Linear RGB, each channel 0..1.
 using RenderColour = std::array<float, 3>;
 
+// How a tube's nodes are numbered, so that a display can draw a subset of its rings
+// (coarser far from the ends) or only part of its lumen: node(hull, ring, k) =
+// (hull * rings + ring) * nodesPerRing + k, hull 0 the outer wall, 1 the lumen side,
+// k periodic around the ring. All 0 (empty) for a mesh without this structure.
+struct RenderRings {
+    int hulls = 0;         // count of wall layers (2 for a built vessel)
+    int rings = 0;         // count along the axis, ring 0 at the vessel's start
+    int nodesPerRing = 0;  // count around, periodic
+    bool empty() const { return hulls <= 0 || rings <= 0 || nodesPerRing <= 0; }
+    std::uint32_t node(int hull, int ring, int k) const
+    {
+        return std::uint32_t((hull * rings + ring) * nodesPerRing + k);
+    }
+};
+
 struct RenderObject {
     enum class Kind : std::uint8_t { Vessel, Thread, Instrument };
     std::string name;
@@ -29,6 +44,7 @@ struct RenderObject {
     std::vector<RenderSurface> surfaces;   // topology; unchanged between snapshots of one scene
     std::uint64_t topologyRevision = 0;    // bumped when surfaces change (tearing, cutting)
     std::optional<RenderColour> colour;    // overrides the per-surface default colours
+    RenderRings rings;                     // node numbering of a tube; empty for other meshes
 };
 
 // A rigid pose: scene point of the local origin and orientation, local -> scene.
