@@ -37,9 +37,13 @@ QString machineName()
 }
 
 // Simulated s of each window's first step. The expert's phases (3k vessels): approach
-// from 0, drive 3.535 s, catch 7.627 s, extract 10.840 s; the pull starts past 15 s,
-// beyond what recording can afford (docs/collision.md).
-const std::vector<double> kExpertWindows{3.45, 4.3, 14.0};
+// from 0, drive 3.535 s, catch 7.627 s, extract 10.840 s, pull 15.190 s, ready
+// 18.160 s. 16.0 s is mid-pull: the thread tightens and vessel b's wall follows it.
+const std::vector<double> kExpertWindows{3.45, 4.3, 14.0, 16.0};
+// expert-10k: the simulation of 10k-node vessels up to the pull costs minutes of
+// recording, so by default two shorter windows: the drive and the start of the pull.
+const std::vector<double> kExpert10kWindows{4.3, 15.3};
+constexpr int kExpert10kWindowSteps = 50;
 
 double median(std::vector<double> v)
 {
@@ -156,10 +160,11 @@ int run(const BenchArgs& args)
 {
     int steps = 200, bruteEvery = 50;
     // The expert's windows (simulated s of each window's first step; phases in
-    // docs/collision.md): approach and grasp of the needle's first bite, the needle
-    // through vessel a's wall, the thread pull.
+    // docs/collision.md): approach, the needle through vessel a's wall, the
+    // extraction, the thread pull.
     std::vector<double> windowStarts = kExpertWindows;
     int windowSteps = 100;
+    bool windowsGiven = false;  // --windows / --window-steps apply to expert-10k too
     QString variant = QStringLiteral("all");
     // microsim always runs: it is the reference the others are checked against.
     QStringList engines{QStringLiteral("microsim"), QStringLiteral("fcl-aabb"), QStringLiteral("fcl-obbrss"),
@@ -175,7 +180,11 @@ int run(const BenchArgs& args)
         else if (a == QLatin1String("--windows") && hasValue) {
             windowStarts.clear();
             for (const QString& t : args.args[++i].split(QLatin1Char(','))) windowStarts.push_back(t.toDouble());
-        } else if (a == QLatin1String("--window-steps") && hasValue) windowSteps = args.args[++i].toInt();
+            windowsGiven = true;
+        } else if (a == QLatin1String("--window-steps") && hasValue) {
+            windowSteps = args.args[++i].toInt();
+            windowsGiven = true;
+        }
         else if (a == QLatin1String("--vessel-margin") && hasValue) setMicrosimVesselMargin(args.args[++i].toDouble());
         else {
             err << "usage: microsim-cli bench collision [--json] [--steps N] [--brute-every N] [--variant expert|expert-10k|3k|10k|scene|scene-10k|all] [--windows S,S,..] [--window-steps N] [--engines fcl-aabb,fcl-obbrss,brute-force] [--vessel-margin MM]\n";
@@ -211,9 +220,14 @@ int run(const BenchArgs& args)
     };
     std::vector<RecordWindow> expertWindows;
     for (double t : windowStarts) expertWindows.push_back({t, windowSteps});
+    std::vector<RecordWindow> expert10kWindows = expertWindows;
+    if (!windowsGiven) {
+        expert10kWindows.clear();
+        for (double t : kExpert10kWindows) expert10kWindows.push_back({t, kExpert10kWindowSteps});
+    }
     const std::vector<Recorded> recorded{
         {QStringLiteral("expert"), QStringLiteral("expert"), expertWindows, 0, true},
-        {QStringLiteral("expert-10k"), QStringLiteral("expert"), expertWindows, 10000, false},
+        {QStringLiteral("expert-10k"), QStringLiteral("expert"), expert10kWindows, 10000, false},
         {QStringLiteral("scene"), QStringLiteral("grasp-lift"), {{2.801, steps}}, 0, true},
         {QStringLiteral("scene-10k"), QStringLiteral("grasp-lift"), {{2.801, steps}}, 10000, false}};
     for (const Recorded& rv : recorded) {

@@ -4,6 +4,7 @@
 
 #include <simcore/collision/brute_force.h>
 #include <simcore/collision/queries.h>
+#include <simcore/math/primitive_distance.h>
 #include <simcore/tissue/vessel_builder.h>
 
 #include <QtTest>
@@ -24,6 +25,7 @@ private slots:
     void selfMatchesBruteForce();
     void closestMatchesBruteForce();
     void sweptMatchesBruteForce();
+    void narrowPhaseRejectsAreConservative();
 
 private:
     BuiltVessel vessel_;
@@ -319,6 +321,59 @@ void TstCollisionQueries::sweptMatchesBruteForce()
     }
     QVERIFY2(total > 1000 / kScale, qPrintable(QString::number(total)));
     QVERIFY(entering > total / 4 && entering < 3 * total / 4);  // both directions occur
+}
+
+// The cheap rejects ahead of the exact distance (boxes, planes, edge x edge axes)
+// must never drop a pair the exact distance calls touching. Random triangle and
+// segment pairs, many of them crossing each other's planes (only an edge x edge
+// axis separates those): each is queried with the reach set just above and just
+// below its exact core distance.
+void TstCollisionQueries::narrowPhaseRejectsAreConservative()
+{
+    std::mt19937_64 rng(11);
+    const Vec3 lo{-1, -1, -1}, hi{1, 1, 1};
+    int touching = 0, apart = 0, straddling = 0;
+    auto straddles = [](const Vec3* t, const Vec3* p, int n) {
+        const Vec3 nrm = (t[1] - t[0]).cross(t[2] - t[0]);
+        double mn = 1e300, mx = -1e300;
+        for (int i = 0; i < n; ++i) {
+            mn = std::min(mn, nrm.dot(p[i] - t[0]));
+            mx = std::max(mx, nrm.dot(p[i] - t[0]));
+        }
+        return mn < 0 && mx > 0;
+    };
+    for (int c = 0; c < 20000 / kScale; ++c) {
+        const bool capsule = c % 3 == 0;
+        std::vector<Vec3> pa(3), pb(3);
+        for (auto& x : pa) x = randomIn(rng, lo, hi);
+        // b near a: a fifth of the pairs cut through each other (distance 0)
+        const Vec3 shift = randomIn(rng, lo, hi) * (c % 5 == 0 ? 0.3 : 1.5);
+        for (auto& x : pb) x = randomIn(rng, lo, hi) + shift;
+        if (capsule) pa[2] = pa[1];
+        const ClosestPair exact = capsule ? closestSegmentTriangle(pa[0], pa[1], pb[0], pb[1], pb[2])
+                                          : closestTriangleTriangle(pa[0], pa[1], pa[2], pb[0], pb[1], pb[2]);
+        const double d = exact.distance;
+        if (!capsule && d > 0 && straddles(pa.data(), pb.data(), 3) && straddles(pb.data(), pa.data(), 3)) ++straddling;
+        const double above = d + 1e-12 * (1 + d), below = d - 1e-7;
+        for (const double reach : {above, below}) {
+            if (reach < 0) continue;
+            const PrimitiveList a = capsule ? capsulePrimitives({{0, 1}}, reach) : trianglePrimitives({{0, 1, 2}}, reach);
+            const PrimitiveList b = trianglePrimitives({{0, 1, 2}}, 0.0);
+            std::vector<PairHit> hits;
+            brute::queryPairs(a, pa, b, pb, hits);
+            const bool expect = reach == above;
+            QVERIFY2(hits.size() == (expect ? 1u : 0u),
+                     qPrintable(QStringLiteral("case %1: distance %2, reach %3, %4 hits").arg(c).arg(d, 0, 'g', 17)
+                                    .arg(reach, 0, 'g', 17).arg(hits.size())));
+            if (expect) {
+                QCOMPARE(hits[0].distance, d);
+                ++(d > 0 ? apart : touching);
+            }
+        }
+    }
+    // All three kinds of case occur in numbers.
+    QVERIFY2(touching > 1000 / kScale && apart > 5000 / kScale && straddling > 100 / kScale,
+             qPrintable(QStringLiteral("%1 touching, %2 apart, %3 straddling").arg(touching).arg(apart).arg(straddling)));
 }
 
 QTEST_GUILESS_MAIN(TstCollisionQueries)

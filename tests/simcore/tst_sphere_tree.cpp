@@ -209,6 +209,30 @@ void TstSphereTree::partialRefitEqualsFullRefit()
     QVERIFY(movedTotal > 300);
     // Local grabs touch a part of the tree: measured 0.17 of the spheres on this run.
     QVERIFY2(refitted < total / 3, qPrintable(QString::number(double(refitted) / total)));
+    // Most nodes moving (a lifted wall): the list is long enough that the tree
+    // sweeps all spheres instead of marking; still the full refit's spheres, for a
+    // random 80 % of the nodes moved and listed (with repeats) and for all of them.
+    for (int step = 0; step < 20; ++step) {
+        moved.clear();
+        const Vec3 shift = 0.05 * Vec3(sgn(rng), sgn(rng), sgn(rng));
+        for (std::size_t i = 0; i < pos.size(); ++i)
+            if (step % 2 == 0 || u(rng) < 0.8) {
+                pos[i] += shift * (1 + rest[i].x());
+                moved.push_back(static_cast<std::int32_t>(i));
+                if (u(rng) < 0.1) moved.push_back(static_cast<std::int32_t>(i));
+            }
+        QVERIFY(4 * moved.size() >= 3 * pos.size());
+        std::shuffle(moved.begin(), moved.end(), rng);
+        for (std::size_t t = 0; t < partial.size(); ++t) {
+            partial[t].refit(pos, moved);
+            full[t].refit(pos);
+            QVERIFY2(sameSpheres(partial[t], full[t]), qPrintable(QString("long list, step %1 tree %2").arg(step).arg(t)));
+        }
+        QVERIFY(worstContainment(partial[1], pos) <= 0.0);
+    }
+    moved.push_back(static_cast<std::int32_t>(rest.size()));  // a bad index in a long list is refused too
+    QVERIFY_THROWS_EXCEPTION(std::out_of_range, partial[0].refit(pos, moved));
+    moved.pop_back();
     // Unlisted motion leaves the spheres stale: the equality above is not automatic.
     moved.clear();
     localGrab(pos, rest, rest[0], 0.5, Vec3(0.3, 0.2, 0.1), moved);

@@ -72,6 +72,39 @@ bool beyondPlane(const Vec3 t[3], const Vec3* pts, int n, double reach)
     return lo > limit || hi < -limit;
 }
 
+// Separating axes between the edges of a and of b (edge x edge: the axes the two
+// planes' tests leave out). Projections of the cores more than `reach` apart along
+// any axis bound the core distance from below, so the pair cannot touch. The gap
+// must beat reach by 1e-9 mm: rounding in the projections (~1e-15 of the
+// coordinates) then cannot turn a touching pair into a rejected one.
+bool edgeAxesApart(const Vec3* va, int na, const Vec3* vb, int nb, double reach)
+{
+    const int ea = na == 3 ? 3 : 1, eb = nb == 3 ? 3 : 1;
+    const double lim = reach + 1e-9;
+    for (int i = 0; i < ea; ++i) {
+        const Vec3 da = va[(i + 1) % na] - va[i];
+        for (int j = 0; j < eb; ++j) {
+            const Vec3 axis = da.cross(vb[(j + 1) % nb] - vb[j]);
+            const double len2 = axis.squaredNorm();
+            if (!(len2 > 0)) continue;  // parallel edges: the axis is undefined
+            double loA = axis.dot(va[0]), hiA = loA, loB = axis.dot(vb[0]), hiB = loB;
+            for (int k = 1; k < na; ++k) {
+                const double d = axis.dot(va[k]);
+                loA = std::min(loA, d);
+                hiA = std::max(hiA, d);
+            }
+            for (int k = 1; k < nb; ++k) {
+                const double d = axis.dot(vb[k]);
+                loB = std::min(loB, d);
+                hiB = std::max(hiB, d);
+            }
+            const double gap = std::max(loB - hiA, loA - hiB);
+            if (gap > 0 && gap * gap > lim * lim * len2) return true;
+        }
+    }
+    return false;
+}
+
 int usedNodes(PrimitiveKind k) { return k == PrimitiveKind::Point ? 1 : k == PrimitiveKind::Capsule ? 2 : 3; }
 
 // Unit normal from b towards a; falls back on face normals when the cores meet.
@@ -156,6 +189,10 @@ bool pairHit(const PrimitiveList& a, int ia, std::span<const Vec3> posA, const P
     if (boxesApart(va, vb, reach)) return false;
     if (b.kind == PrimitiveKind::Triangle && beyondPlane(vb, va, usedNodes(a.kind), reach)) return false;
     if (a.kind == PrimitiveKind::Triangle && beyondPlane(va, vb, usedNodes(b.kind), reach)) return false;
+    if (a.kind != PrimitiveKind::Point && b.kind != PrimitiveKind::Point
+        && (a.kind == PrimitiveKind::Triangle || b.kind == PrimitiveKind::Triangle)
+        && edgeAxesApart(va, usedNodes(a.kind), vb, usedNodes(b.kind), reach))
+        return false;
     const ClosestPair c = closestByKind(a.kind, va, b.kind, vb);
     if (!(c.distance <= reach)) return false;
     hit.a = ia;

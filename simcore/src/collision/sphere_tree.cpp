@@ -189,6 +189,15 @@ void SphereTree::refit(std::span<const Vec3> positions, std::span<const std::int
     int hi = -1, marked = 0;
     std::uint8_t* dirty = dirty_.data();
     const bool lazy = def_.refitMargin_mm > 0;
+    if (!lazy && 4 * movedNodes.size() >= 3 * std::size_t(vertexCount)) {
+        // Most nodes moved (a grasped wall, a lifted vessel): marking would touch
+        // nearly every sphere anyway, and the full sweep gives the same spheres.
+        for (const auto v : movedNodes)
+            if (v < 0 || v >= vertexCount) throw std::out_of_range("SphereTree::refit: moved node " + std::to_string(v)
+                                                                  + " outside [0, " + std::to_string(vertexCount) + ")");
+        refit(positions);
+        return;
+    }
     for (const auto v : movedNodes) {
         if (v < 0 || v >= vertexCount) throw std::out_of_range("SphereTree::refit: moved node " + std::to_string(v)
                                                               + " outside [0, " + std::to_string(vertexCount) + ")");
