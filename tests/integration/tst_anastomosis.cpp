@@ -6,6 +6,7 @@
 
 #include <QFile>
 #include <QJsonArray>
+#include <QSet>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -65,6 +66,9 @@ double angleError(const QJsonObject& e)
 // out of the second vessel's outer face.
 struct Found {
     double bite = 0, secondBite = 0, entryError = 0, exitError = 0;
+    // The vessel had torn before the crossing: its deformed point no longer gives the
+    // material bite (StitchLog's, taken on the rest mesh), so lengths are not compared.
+    bool firstTorn = false, secondTorn = false;
 };
 
 std::vector<Found> stitchesFromEvents(const QJsonObject& run, const QHash<QString, End>& ends, int* backWalls)
@@ -74,9 +78,11 @@ std::vector<Found> stitchesFromEvents(const QJsonObject& run, const QHash<QStrin
     QString firstVessel;
     Found cur;
     bool open = false, intoLumenOfFirst = false;
+    QSet<QString> torn;
     for (const QJsonValue& v : run.value("events").toArray()) {
         const QJsonObject e = v.toObject();
         const QString type = e.value("type").toString(), vessel = e.value("object").toString(), face = e.value("face").toString();
+        if (type == "tissue_tear") torn.insert(vessel);
         if (!ends.contains(vessel)) continue;
         const End& end = ends[vessel];
         const V3 p = vec(e.value("point_mm"));
@@ -86,6 +92,7 @@ std::vector<Found> stitchesFromEvents(const QJsonObject& run, const QHash<QStrin
             firstVessel = vessel;
             cur = Found{};
             cur.bite = dot(sub(end.cut, p), end.axis);
+            cur.firstTorn = torn.contains(vessel);
             cur.entryError = angleError(e);
         } else if (open && type == "needle_exit" && face == "lumen" && vessel == firstVessel) {
             intoLumenOfFirst = true;
@@ -94,6 +101,7 @@ std::vector<Found> stitchesFromEvents(const QJsonObject& run, const QHash<QStrin
             intoLumenOfFirst = false;
         } else if (open && type == "needle_entry" && face == "lumen" && vessel != firstVessel) {
             cur.secondBite = dot(sub(end.cut, p), end.axis);
+            cur.secondTorn = torn.contains(vessel);
         } else if (open && type == "needle_exit" && face == "outer" && vessel != firstVessel) {
             cur.exitError = angleError(e);
             out.push_back(cur);
@@ -158,12 +166,23 @@ void checkAgainstEvents(const QJsonObject& run)
     const auto bite = numbers(m, "bite_mm"), bite2 = numbers(m, "bite_second_mm");
     const auto entry = numbers(m, "entry_angle_error_deg"), exit = numbers(m, "exit_angle_error_deg");
     QCOMPARE(bite.size(), found.size());
+    int lengthsCompared = 0;
     for (std::size_t k = 0; k < found.size(); ++k) {
-        QVERIFY2(std::abs(bite[k] - found[k].bite) < 0.01, qPrintable(QString("stitch %1: bite %2, from events %3").arg(k).arg(bite[k]).arg(found[k].bite)));
-        QVERIFY2(std::abs(bite2[k] - found[k].secondBite) < 0.01, qPrintable(QString("stitch %1: second bite %2, from events %3").arg(k).arg(bite2[k]).arg(found[k].secondBite)));
+        if (!found[k].firstTorn) {
+            QVERIFY2(std::abs(bite[k] - found[k].bite) < 0.01, qPrintable(QString("stitch %1: bite %2, from events %3").arg(k).arg(bite[k]).arg(found[k].bite)));
+            ++lengthsCompared;
+        }
+        if (!found[k].secondTorn) {
+            QVERIFY2(std::abs(bite2[k] - found[k].secondBite) < 0.01, qPrintable(QString("stitch %1: second bite %2, from events %3").arg(k).arg(bite2[k]).arg(found[k].secondBite)));
+            ++lengthsCompared;
+        }
+        if (found[k].firstTorn || found[k].secondTorn)
+            qWarning("known defect: stitch %d crossed a torn wall; its bites were not recomputed from the deformed points", int(k));
         QVERIFY2(std::abs(entry[k] - found[k].entryError) < 1.0, qPrintable(QString("stitch %1: entry %2, from events %3").arg(k).arg(entry[k]).arg(found[k].entryError)));
         QVERIFY2(std::abs(exit[k] - found[k].exitError) < 1.0, qPrintable(QString("stitch %1: exit %2, from events %3").arg(k).arg(exit[k]).arg(found[k].exitError)));
     }
+    // The first stitch is taken before anything tears: its bites are always compared.
+    if (!found.empty()) QVERIFY(lengthsCompared >= 2);
 }
 
 }  // namespace
