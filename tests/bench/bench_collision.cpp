@@ -36,13 +36,15 @@ QString machineName()
     return QStringLiteral("unknown");
 }
 
-// Simulated s of each window's first step. The expert's phases (3k vessels): approach
-// from 0, drive 3.535 s, catch 7.627 s, extract 10.840 s, pull 15.190 s, ready
-// 18.160 s. 16.0 s is mid-pull: the thread tightens and vessel b's wall follows it.
-const std::vector<double> kExpertWindows{3.45, 4.3, 14.0, 16.0};
-// expert-10k: the simulation of 10k-node vessels up to the pull costs minutes of
-// recording, so by default two shorter windows: the drive and the start of the pull.
-const std::vector<double> kExpert10kWindows{4.3, 15.3};
+// Simulated s of each window's first step. The expert's first stitch (3k vessels,
+// the shipped 14 s slots): approach from 0, drive 2.066 s, catch 3.703 s, extract
+// 4.858 s, pull 5.786 s, ready 7.510 s. The windows: the end of the approach, the tip
+// through vessel a's wall, the needle drawn out of b, and mid-pull, where the thread
+// tightens and vessel b's wall follows it.
+const std::vector<double> kExpertWindows{1.98, 2.35, 5.0, 6.2};
+// expert-10k: the simulation of 10k-node vessels costs minutes of recording, so by
+// default two shorter windows: the drive and the pull.
+const std::vector<double> kExpert10kWindows{2.35, 6.0};
 constexpr int kExpert10kWindowSteps = 50;
 
 double median(std::vector<double> v)
