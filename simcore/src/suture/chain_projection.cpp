@@ -22,14 +22,12 @@ double runError(const std::vector<Vec3>& x, const std::vector<double>& rest, int
     return e;
 }
 
-// Pins at least as far apart as the edges between them reach: no placement meets every
-// length, and the sweeps below would spend all their passes converging to the straight
-// line (in the stitch pull, half the calls and nearly all of a step's time).
-bool taut(const std::vector<Vec3>& x, const std::vector<double>& rest, int from, int to)
+// Sum of the rest lengths from node from to node to: the farthest the pins can be apart.
+double reachOf(const std::vector<double>& rest, int from, int to)
 {
     double reach = 0.0;
     for (int i = from; i < to; ++i) reach += rest[i];
-    return (x[to] - x[from]).norm() >= reach;
+    return reach;
 }
 
 // A span with less slack than this (relative to its reach) is laid as a tent: the
@@ -37,19 +35,10 @@ bool taut(const std::vector<Vec3>& x, const std::vector<double>& rest, int from,
 // through two holes would cost thousands of passes.
 constexpr double kTentSlack = 1e-3;
 
-bool nearlyTaut(const std::vector<Vec3>& x, const std::vector<double>& rest, int from, int to)
-{
-    double reach = 0.0;
-    for (int i = from; i < to; ++i) reach += rest[i];
-    return (x[to] - x[from]).norm() >= (1.0 - kTentSlack) * reach;
-}
-
 // The least-squares answer to a taut span: straight between the pins, every edge
 // stretched by the same factor.
-void layStraight(std::vector<Vec3>& x, const std::vector<double>& rest, int from, int to)
+void layStraight(std::vector<Vec3>& x, const std::vector<double>& rest, int from, int to, double reach)
 {
-    double reach = 0.0;
-    for (int i = from; i < to; ++i) reach += rest[i];
     const Vec3 x0 = x[from], span = x[to] - x[from];
     double along = 0.0;
     for (int i = from + 1; i < to; ++i) {
@@ -61,10 +50,8 @@ void layStraight(std::vector<Vec3>& x, const std::vector<double>& rest, int from
 // Pins closer than the edges reach, by a little: the run's edges in two straight legs
 // meeting at an apex (the triangle of the two legs' lengths and the pins' distance),
 // every edge exact. The apex leans the way the run already bulges.
-bool layTent(std::vector<Vec3>& x, const std::vector<double>& rest, int from, int to)
+bool layTent(std::vector<Vec3>& x, const std::vector<double>& rest, int from, int to, double reach)
 {
-    double reach = 0.0;
-    for (int i = from; i < to; ++i) reach += rest[i];
     const Vec3 p0 = x[from], p1 = x[to];
     const double dist = (p1 - p0).norm();
     if (!(dist > 0.0)) return false;
@@ -131,9 +118,14 @@ void sweepRuns(std::vector<Vec3>& x, const std::vector<double>& rest, const std:
             }
         };
         if (left && right) {
-            if (taut(x, rest, a - 1, b + 1))
-                layStraight(x, rest, a - 1, b + 1);
-            else if (!(nearlyTaut(x, rest, a - 1, b + 1) && layTent(x, rest, a - 1, b + 1)))
+            // Pins at least as far apart as the edges between them reach: no placement
+            // meets every length, and the sweeps would spend all their passes converging
+            // to the straight line (in the stitch pull, half the calls and nearly all of a
+            // step's time).
+            const double reach = reachOf(rest, a - 1, b + 1), dist = (x[b + 1] - x[a - 1]).norm();
+            if (dist >= reach)
+                layStraight(x, rest, a - 1, b + 1, reach);
+            else if (!(dist >= (1.0 - kTentSlack) * reach && layTent(x, rest, a - 1, b + 1, reach)))
                 fabrik();
         } else if (left) {
             up(a, b);
