@@ -6,7 +6,6 @@
 
 #include <QFile>
 #include <QJsonArray>
-#include <QSet>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -66,9 +65,6 @@ double angleError(const QJsonObject& e)
 // out of the second vessel's outer face.
 struct Found {
     double bite = 0, secondBite = 0, entryError = 0, exitError = 0;
-    // The vessel had torn before the crossing: its deformed point no longer gives the
-    // material bite (StitchLog's, taken on the rest mesh), so lengths are not compared.
-    bool firstTorn = false, secondTorn = false;
 };
 
 std::vector<Found> stitchesFromEvents(const QJsonObject& run, const QHash<QString, End>& ends, int* backWalls)
@@ -78,11 +74,9 @@ std::vector<Found> stitchesFromEvents(const QJsonObject& run, const QHash<QStrin
     QString firstVessel;
     Found cur;
     bool open = false, intoLumenOfFirst = false;
-    QSet<QString> torn;
     for (const QJsonValue& v : run.value("events").toArray()) {
         const QJsonObject e = v.toObject();
         const QString type = e.value("type").toString(), vessel = e.value("object").toString(), face = e.value("face").toString();
-        if (type == "tissue_tear") torn.insert(vessel);
         if (!ends.contains(vessel)) continue;
         const End& end = ends[vessel];
         const V3 p = vec(e.value("point_mm"));
@@ -92,7 +86,6 @@ std::vector<Found> stitchesFromEvents(const QJsonObject& run, const QHash<QStrin
             firstVessel = vessel;
             cur = Found{};
             cur.bite = dot(sub(end.cut, p), end.axis);
-            cur.firstTorn = torn.contains(vessel);
             cur.entryError = angleError(e);
         } else if (open && type == "needle_exit" && face == "lumen" && vessel == firstVessel) {
             intoLumenOfFirst = true;
@@ -101,7 +94,6 @@ std::vector<Found> stitchesFromEvents(const QJsonObject& run, const QHash<QStrin
             intoLumenOfFirst = false;
         } else if (open && type == "needle_entry" && face == "lumen" && vessel != firstVessel) {
             cur.secondBite = dot(sub(end.cut, p), end.axis);
-            cur.secondTorn = torn.contains(vessel);
         } else if (open && type == "needle_exit" && face == "outer" && vessel != firstVessel) {
             cur.exitError = angleError(e);
             out.push_back(cur);
@@ -144,15 +136,24 @@ QString firstStitchOnly(const QString& pilot, const QTemporaryDir& dir)
     return path;
 }
 
-// Never-events every attempt is checked for besides its stitch metrics. Tears are only
-// reported: the shipped scene's pull tears vessel B today (a known defect, see
-// docs/runtime.md), in the expert's run too.
-void checkNoOtherNeverEvent(const QJsonObject& m)
+int eventCount(const QJsonObject& run, const char* type)
 {
+    int n = 0;
+    for (const QJsonValue& v : run.value("events").toArray()) n += v.toObject().value("type").toString() == QLatin1String(type) ? 1 : 0;
+    return n;
+}
+
+// Never-events every attempt is checked for besides its stitch metrics; none of the
+// novices' errors is a tear, so no attempt may tear a vessel (counted from the
+// events too, not only from the metric).
+void checkNoOtherNeverEvent(const QJsonObject& run)
+{
+    const QJsonObject m = run.value("metrics").toObject();
+    qInfo("tissue: max strain %.4f, %d over-strain events", m.value("max_tissue_strain").toDouble(), m.value("tissue_over_strain_events").toInt());
     QCOMPARE(m.value("needle_drops").toInt(), 0);
     QCOMPARE(m.value("instrument_collisions").toInt(), 0);
-    if (m.value("tissue_tears").toInt() > 0)
-        qWarning("known defect: %d tissue tears, max strain %.3f", m.value("tissue_tears").toInt(), m.value("max_tissue_strain").toDouble());
+    QCOMPARE(m.value("tissue_tears").toInt(), 0);
+    QCOMPARE(eventCount(run, "tissue_tear"), 0);
 }
 
 // Checks the run's stitch metrics against the stitches found from its events.
@@ -166,23 +167,13 @@ void checkAgainstEvents(const QJsonObject& run)
     const auto bite = numbers(m, "bite_mm"), bite2 = numbers(m, "bite_second_mm");
     const auto entry = numbers(m, "entry_angle_error_deg"), exit = numbers(m, "exit_angle_error_deg");
     QCOMPARE(bite.size(), found.size());
-    int lengthsCompared = 0;
+    QCOMPARE(bite2.size(), found.size());
     for (std::size_t k = 0; k < found.size(); ++k) {
-        if (!found[k].firstTorn) {
-            QVERIFY2(std::abs(bite[k] - found[k].bite) < 0.01, qPrintable(QString("stitch %1: bite %2, from events %3").arg(k).arg(bite[k]).arg(found[k].bite)));
-            ++lengthsCompared;
-        }
-        if (!found[k].secondTorn) {
-            QVERIFY2(std::abs(bite2[k] - found[k].secondBite) < 0.01, qPrintable(QString("stitch %1: second bite %2, from events %3").arg(k).arg(bite2[k]).arg(found[k].secondBite)));
-            ++lengthsCompared;
-        }
-        if (found[k].firstTorn || found[k].secondTorn)
-            qWarning("known defect: stitch %d crossed a torn wall; its bites were not recomputed from the deformed points", int(k));
+        QVERIFY2(std::abs(bite[k] - found[k].bite) < 0.01, qPrintable(QString("stitch %1: bite %2, from events %3").arg(k).arg(bite[k]).arg(found[k].bite)));
+        QVERIFY2(std::abs(bite2[k] - found[k].secondBite) < 0.01, qPrintable(QString("stitch %1: second bite %2, from events %3").arg(k).arg(bite2[k]).arg(found[k].secondBite)));
         QVERIFY2(std::abs(entry[k] - found[k].entryError) < 1.0, qPrintable(QString("stitch %1: entry %2, from events %3").arg(k).arg(entry[k]).arg(found[k].entryError)));
         QVERIFY2(std::abs(exit[k] - found[k].exitError) < 1.0, qPrintable(QString("stitch %1: exit %2, from events %3").arg(k).arg(exit[k]).arg(found[k].exitError)));
     }
-    // The first stitch is taken before anything tears: its bites are always compared.
-    if (!found.empty()) QVERIFY(lengthsCompared >= 2);
 }
 
 }  // namespace
@@ -217,7 +208,7 @@ void TstAnastomosis::expertStitchesPerpendicularAtTheBite()
         for (double b : numbers(m, key)) QVERIFY2(b > 0.2 && b < 0.42, qPrintable(QString("%1 %2 mm").arg(key).arg(b)));
     QCOMPARE(m.value("back_wall_catches").toInt(), 0);
     QCOMPARE(m.value("thread_breaks").toInt(), 0);
-    checkNoOtherNeverEvent(m);
+    checkNoOtherNeverEvent(run);
     QVERIFY(run.value("valid").toBool());
     checkAgainstEvents(run);
 }
@@ -254,7 +245,7 @@ void TstAnastomosis::eachNoviceIsFlaggedByItsMetric()
     QCOMPARE(bigBite, pilot == "novice-big-bite");
     QCOMPARE(backWall, pilot == "novice-back-wall");
     QCOMPARE(broke, pilot == "novice-break");
-    checkNoOtherNeverEvent(m);
+    checkNoOtherNeverEvent(run);
     checkAgainstEvents(run);
 }
 

@@ -10,11 +10,13 @@
 #include <simcore/runtime/autopilot.h>
 #include <simcore/runtime/simulation.h>
 #include <simcore/runtime/stitch_autopilot.h>
+#include <simcore/tools/tool_actions.h>
 
 #include <QtTest>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 using namespace simcore;
 
@@ -104,8 +106,12 @@ struct Run {
     double t = 0.0;
 };
 
-// stopAt: the run ends when the autopilot reaches this phase (Done: its end).
-Run run(const SceneDef& scene, const StitchDef& def, StitchAutopilot::Phase stopAt = StitchAutopilot::Phase::Done)
+using Watch = std::function<void(const StepContext&, const Simulation&, const StitchAutopilot&)>;
+
+// stopAt: the run ends when the autopilot reaches this phase (Done: its end);
+// watch, if given, sees every step.
+Run run(const SceneDef& scene, const StitchDef& def, StitchAutopilot::Phase stopAt = StitchAutopilot::Phase::Done,
+        const Watch& watch = {})
 {
     StitchAutopilot pilot(def);
     AutopilotFeed feed(pilot);
@@ -117,6 +123,7 @@ Run run(const SceneDef& scene, const StitchDef& def, StitchAutopilot::Phase stop
     wall.start();
     sim.setEventSink([&](const StepContext& ctx, std::span<const SimEvent> added) {
         if (stopAt != StitchAutopilot::Phase::Done && pilot.phase() == stopAt) sim.loop().stop();
+        if (watch) watch(ctx, sim, pilot);
         if (!debug) return;
         if (ctx.step % 500 == 0) qDebug("t %.3f s stitch %d phase %d, wall %lld ms", ctx.time_s, pilot.stitch(), int(pilot.phase()), wall.elapsed());
         static bool reported = false;
@@ -247,6 +254,7 @@ private slots:
     void badDefinitionsAreRefused();
     void expertStitchesAtThreeAngles();
     void jitteredEndsAreStillStitchedAtTheBite();
+    void catchingForcepsStaysOutOfTheVessels();
     void pullLeavesTheTail();
     void obliqueNoviceEntersAtItsAngle();
     void bigBiteNoviceBitesWide();
@@ -317,6 +325,40 @@ void TstStitchAutopilot::jitteredEndsAreStillStitchedAtTheBite()
     checkStitch(crossings(r, 0), scene, def.biteWalls * 0.125, 10.0);
     QCOMPARE(countType(r.events, "grasp", "instrument", "forceps_left"), 1);
     QCOMPARE(countType(r.events, "tissue_tear"), 0);
+}
+
+void TstStitchAutopilot::catchingForcepsStaysOutOfTheVessels()
+{
+    // The scene's full 6 mm ends (coarser rings: only where the tools go matters
+    // here). Drawing the needle out along its arc turns the catching forceps
+    // about the needle's centre by about 130 deg; with its jaws along the arc's
+    // tangent they swung down into B 5 mm from the stitch, by its clamp, and
+    // tore it there (issue 7). The 2.4 mm ends of the other cases end before that.
+    const SceneDef scene = endToEnd({}, {}, Resolution{6.0, 30, 20});
+    const ToolDef& forceps = scene.instruments[0].tool;
+    for (double theta : StitchDef{}.angles_deg) {
+        StitchDef def = quick(StitchDef{});
+        def.angles_deg = {theta};
+        int inside = 0, steps = 0;
+        double worstAt = -1.0;
+        const Run r = run(scene, def, StitchAutopilot::Phase::Pull, [&](const StepContext& ctx, const Simulation& sim, const StitchAutopilot& pilot) {
+            if (pilot.phase() != StitchAutopilot::Phase::Catch && pilot.phase() != StitchAutopilot::Phase::Extract) return;
+            if (ctx.step % 4 != 0) return;
+            ++steps;
+            const InstrumentState& f = ctx.instruments[int(Instrument::Left)];
+            for (const ObjectNodes& o : sim.objectNodes()) {
+                if (o.name != "vessel_a" && o.name != "vessel_b") continue;
+                const int n = int(pokeNodes(forceps, f.pose, f.jaw, o.positions).size());
+                if (n > inside) inside = n, worstAt = ctx.time_s;
+            }
+        });
+        QVERIFY(steps > 100);  // the catch and the extraction were watched
+        QVERIFY2(inside == 0, qPrintable(QString("stitch at %1 deg: %2 wall nodes inside the forceps' jaws at %3 s").arg(theta).arg(inside).arg(worstAt)));
+        QCOMPARE(countType(r.events, "grasp", "instrument", "forceps_left"), 1);
+        QCOMPARE(countType(r.events, "tissue_tear"), 0);
+        QCOMPARE(countType(r.events, "tissue_over_strain"), 0);
+        QCOMPARE(countType(r.events, "instrument_collision"), 0);
+    }
 }
 
 void TstStitchAutopilot::pullLeavesTheTail()

@@ -403,13 +403,33 @@ void StitchAutopilot::startPhase(double t, const Simulation& sim)
     case Phase::HandBack: {
         // The forceps brings the needle back to where the holder took it first;
         // the holder closes on it (the forceps lets go as it does) and the forceps withdraws.
-        const Pose n0 = compose(driverPark, needleInTool_[drv]);
+        // The forceps holds the needle across its plane, its shaft along the
+        // needle's axis; where that points down at the park pose (after the
+        // stitch at -60 deg), coming down onto the holder and going back up
+        // took the forceps through the holder's jaws. The holder then rolls half
+        // a turn about its own axis first (a turn of the needle holder in the
+        // fingers; its jaws are symmetric): the needle's axis, and the forceps'
+        // shaft with it, turn over and point up.
+        const Pose toolFromNeedle = inverse(needleInTool_[cat]);
+        const Pose rolled{driverPark.position_mm, (driverPark.orientation * Quat(Eigen::AngleAxisd(kPi, Vec3::UnitX()))).normalized()};
+        auto shaftUp = [&](const Pose& holder) {
+            const Pose f = compose(compose(holder, needleInTool_[drv]), toolFromNeedle);
+            return -(f.orientation * Vec3::UnitX()).z();
+        };
+        const bool roll = shaftUp(rolled) > shaftUp(driverPark);
+        const Pose take = roll ? rolled : driverPark;
+        if (roll) {
+            // Through a quarter turn: a half-turn slerp has no defined way round.
+            const Pose quarter{driverPark.position_mm, (driverPark.orientation * Quat(Eigen::AngleAxisd(0.5 * kPi, Vec3::UnitX()))).normalized()};
+            plan.move(drv, quarter, 1.0, 0.25);
+            plan.move(drv, rolled, 1.0, 0.25);
+        }
+        const Pose n0 = compose(take, needleInTool_[drv]);
         const Pose nowN = asPose(needleNow(sim, nodes));
         const Pose high{n0.position_mm + Vec3(0.0, 0.0, 3.0), n0.orientation};
-        const Pose toolFromNeedle = inverse(needleInTool_[cat]);
         plan.move(cat, compose(high, toolFromNeedle), 0.0, moveTime(nowN.position_mm, high.position_mm, def_.moveSpeed_mm_per_s));
         plan.move(cat, compose(n0, toolFromNeedle), 0.0, moveTime(high.position_mm, n0.position_mm, def_.moveSpeed_mm_per_s));
-        plan.move(drv, driverPark, 1.0, 0.2);
+        plan.move(drv, take, 1.0, 0.2);
         plan.jaw(drv, 0.0, def_.jaw_s);
         plan.jaw(cat, 1.0, def_.jaw_s);
         const Pose c = plan.last(cat).pose;
@@ -508,29 +528,40 @@ void StitchAutopilot::startPhase(double t, const Simulation& sim)
         break;
     }
     case Phase::Catch: {
-        // The forceps slides its open jaws over the emerged needle, along the
-        // vessel toward A, closes, and the holder lets go.
+        // The forceps comes in from the side, its shaft along the needle's own
+        // axis (perpendicular to the needle's plane), slides its half-open jaws
+        // over the emerged part catchFromTip_mm behind the tip, closes, and the
+        // holder lets go. Drawing the needle out along its arc then turns the
+        // forceps about an axis parallel to its shaft, a roll of the wrist: jaws
+        // and shaft stay beside the needle's circle. Jaws along the arc's tangent
+        // instead (the needle in their length) swung with the needle like a
+        // wiper, 3 mm of jaw down into B near its clamp, and tore it (issue 7).
         const Pose n = asPose(needleNow(sim, nodes));
         const double phi = def_.catchFromTip_mm / nd.R;
         const Vec3 g = n.position_mm + n.orientation * Vec3(nd.R * std::cos(phi), nd.R * std::sin(phi), 0.0);
         const Vec3 toTip = (n.orientation * Vec3(std::sin(phi), -std::cos(phi), 0.0)).normalized();
-        // Jaws along the emerged needle, their tip toward the wall, closing across
-        // the needle's plane: they take the part that is out and, drawn along the
-        // arc, stay on its tangent, outside the needle's circle and above the wall.
-        const Vec3 x = -toTip;
-        const Vec3 z = (n.orientation * Vec3::UnitZ()).normalized();
+        const Vec3 zN = (n.orientation * Vec3::UnitZ()).normalized();
+        // The shaft (tool -x) leaves upward, out of the field, and on a level
+        // stitch toward the forceps' own side.
+        const Vec3 side = (catcherWait.position_mm - g).normalized();
+        auto score = [&](const Vec3& shaft) { return 2.0 * shaft.z() + shaft.dot(side); };
+        const Vec3 x = score(-zN) >= score(zN) ? zN : Vec3(-zN);
+        // Jaws closing across the needle: the wire runs across their width.
         Eigen::Matrix3d m;
         m.col(0) = x;
-        m.col(1) = z.cross(x);
-        m.col(2) = z;
+        m.col(1) = toTip;
+        m.col(2) = x.cross(toTip);
         const Quat q(m);
         const Pose grasp{g + def_.catchReach_mm * x, q};
         const Pose pre{grasp.position_mm - 1.5 * x, q};
         const Pose high{pre.position_mm + def_.clearance_mm * wB, q};
+        // Half open: the jaws open across the vessel's axis near B's wall, and
+        // fully open their tips would dip to it.
+        constexpr double kCatchOpening = 0.5;
         const Vec3 from = plan.last(cat).pose.position_mm;
-        plan.move(cat, high, 1.0, moveTime(from, high.position_mm, def_.moveSpeed_mm_per_s));
-        plan.move(cat, pre, 1.0, moveTime(high.position_mm, pre.position_mm, 0.5 * def_.moveSpeed_mm_per_s));
-        plan.move(cat, grasp, 1.0, moveTime(pre.position_mm, grasp.position_mm, 0.5 * def_.moveSpeed_mm_per_s));
+        plan.move(cat, high, kCatchOpening, moveTime(from, high.position_mm, def_.moveSpeed_mm_per_s));
+        plan.move(cat, pre, kCatchOpening, moveTime(high.position_mm, pre.position_mm, 0.5 * def_.moveSpeed_mm_per_s));
+        plan.move(cat, grasp, kCatchOpening, moveTime(pre.position_mm, grasp.position_mm, 0.5 * def_.moveSpeed_mm_per_s));
         plan.jaw(cat, 0.0, def_.jaw_s);
         plan.jaw(drv, 1.0, def_.jaw_s);
         break;

@@ -51,8 +51,11 @@ struct StitchDef {
     // Arc of needle driven out of B's outer wall before the hand-over, mm. More
     // would bring the holder's jaws (at the needle's middle) against B's far wall.
     double emerge_mm = 0.6;
-    double catchFromTip_mm = 0.35;     // the forceps takes the needle this far behind its tip (arc), mm
-    double catchReach_mm = 0.1;        // the forceps' closed tip lies this far beyond that point toward the wall, mm
+    // The forceps takes the needle this far behind its tip (arc), mm. Its jaws,
+    // 0.5 mm wide across the wire, need the wire well out of B: 0.15 of the
+    // 0.6 mm emerged leaves their edge about 0.15 mm above the wall.
+    double catchFromTip_mm = 0.15;
+    double catchReach_mm = 0.1;        // the forceps' closed tips reach this far past the needle along its axis, mm
     double swageClearance_mm = 0.5;    // the needle is drawn out along its arc until its swage is this far past B, mm
     double tail_mm = 3.0;              // thread left behind A's entry hole when the pull stops, mm
     double maxPull_mm = 40.0;          // the pull stops after this distance even if the tail is longer, mm
