@@ -209,6 +209,10 @@ void TstAnastomosis::expertStitchesPerpendicularAtTheBite()
     QCOMPARE(m.value("back_wall_catches").toInt(), 0);
     QCOMPARE(m.value("thread_breaks").toInt(), 0);
     checkNoOtherNeverEvent(run);
+    // Nor strains it past its damage strain (0.3) anywhere: the tools stay out of the walls.
+    QCOMPARE(m.value("tissue_over_strain_events").toInt(), 0);
+    QCOMPARE(eventCount(run, "tissue_over_strain"), 0);
+    QVERIFY2(m.value("max_tissue_strain").toDouble() < 0.3, qPrintable(QString("max strain %1").arg(m.value("max_tissue_strain").toDouble())));
     QVERIFY(run.value("valid").toBool());
     checkAgainstEvents(run);
 }
