@@ -154,18 +154,20 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
     double err = 0.0, errThreeAgo = 1e300, err1 = 1e300, err2 = 1e300;
     for (int it = 0; it <= maxIterations; ++it) {
         err = 0.0;
+        double merit0 = 0.0;  // sum of squared relative residuals, for the line search
         for (int e = 0; e < m; ++e) {
             const int i = first + e;
-            const Vec3 d = x[i + 1] - x[i];
-            const double l = rest[i], len = d.norm();
-            // C = |d| - l, gradient the unit edge: linear along the edge, so a
-            // stretched or compressed run is fixed in one step. (C = (|d|^2 - l^2) / 2l
-            // overshot a compressed edge and backtracked: slow from a
-            // follow-the-leader average or a contact pass's push.)
-            w.d[e] = len > 1e-300 ? Vec3(d / len) : Vec3::UnitX();
-            const double c = len - l;
+            w.d[e] = x[i + 1] - x[i];
+            const double l = rest[i];
+            // C = (|d|^2 - l^2) / (2 l): its gradient is d / l, and |C| / l is the
+            // relative length error to first order.
+            const double c = (w.d[e].squaredNorm() - l * l) / (2.0 * l);
             w.rhs[e] = c;
-            if (invMass[i] + invMass[i + 1] > 0) err = std::max(err, std::abs(c) / l);
+            if (invMass[i] + invMass[i + 1] > 0) {
+                const double q = c / l;
+                err = std::max(err, std::abs(q));
+                merit0 += q * q;
+            }
         }
         if (err < tolerance || it == maxIterations) break;
         // Stalled (an infeasible or badly conditioned set): stop spending
@@ -174,6 +176,7 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
         errThreeAgo = err2, err2 = err1, err1 = err;
         for (int e = 0; e < m; ++e) {
             const int i = first + e;
+            const double l = rest[i];
             const double wsum = invMass[i] + invMass[i + 1];
             if (wsum <= 0) {
                 w.diag[e] = 1.0;
@@ -181,13 +184,13 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
                 w.off[e] = 0.0;
                 continue;
             }
-            w.diag[e] = wsum;
-            w.off[e] = e + 1 < m ? -invMass[i + 1] * w.d[e].dot(w.d[e + 1]) : 0.0;
+            // A tiny floor keeps collapsed edges (zero length) solvable.
+            w.diag[e] = wsum * std::max(w.d[e].squaredNorm() / (l * l), 1e-6);
+            // Rows of edges whose both nodes are pinned carry no coupling.
+            w.off[e] = e + 1 < m && invMass[i + 1] + invMass[i + 2] > 0
+                           ? -invMass[i + 1] * w.d[e].dot(w.d[e + 1]) / (l * rest[i + 1])
+                           : 0.0;
         }
-        // Rows of edges whose both nodes are pinned carry no coupling.
-        for (int e = 0; e + 1 < m; ++e)
-            if (invMass[first + e] + invMass[first + e + 1] <= 0 || invMass[first + e + 1] + invMass[first + e + 2] <= 0)
-                w.off[e] = 0.0;
         // Thomas algorithm; the matrix is symmetric positive definite.
         double b = w.diag[0];
         w.cp[0] = w.off[0] / b;
@@ -202,20 +205,17 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
             w.lambda[e] = (w.rhs[e] - w.off[e - 1] * w.lambda[e - 1]) / b;
         }
         for (int e = m - 2; e >= 0; --e) w.lambda[e] -= w.cp[e] * w.lambda[e + 1];
-        // dx = -W J^T lambda; J^T lambda at node i = lambda_{i-1} u_{i-1} - lambda_i u_i (u: unit edges).
+        // dx = -W J^T lambda; J^T lambda at node i = lambda_{i-1} d_{i-1}/l_{i-1} - lambda_i d_i/l_i.
         // Far from the constraint set (a collapsed average) the full Newton step
         // can overshoot: backtrack on the sum of squared residuals.
         w.x0.assign(x.begin() + first, x.begin() + last + 1);
         w.dx.resize(m + 1);
-        double merit0 = 0.0;
-        for (int e = 0; e < m; ++e)
-            if (invMass[first + e] + invMass[first + e + 1] > 0) merit0 += (w.rhs[e] / rest[first + e]) * (w.rhs[e] / rest[first + e]);
         for (int e = 0; e <= m; ++e) {
             const int i = first + e;
             Vec3 g = Vec3::Zero();
             if (invMass[i] > 0) {
-                if (e > 0) g += w.lambda[e - 1] * w.d[e - 1];
-                if (e < m) g -= w.lambda[e] * w.d[e];
+                if (e > 0) g += w.lambda[e - 1] * w.d[e - 1] / rest[i - 1];
+                if (e < m) g -= w.lambda[e] * w.d[e] / rest[i];
             }
             w.dx[e] = -invMass[i] * g;
         }
@@ -227,7 +227,7 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
                 const int i = first + e;
                 if (invMass[i] + invMass[i + 1] <= 0) continue;
                 const double l = rest[i];
-                const double c = (x[i + 1] - x[i]).norm() / l - 1.0;
+                const double c = ((x[i + 1] - x[i]).squaredNorm() - l * l) / (2.0 * l * l);
                 merit += c * c;
             }
             if (merit < merit0) break;
@@ -241,30 +241,10 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
 double projectChainLengths(std::vector<Vec3>& x, const std::vector<double>& rest, const std::vector<double>& invMass,
                            int first, int last, ChainProjectionWork& w, int maxIterations, double tolerance)
 {
-    // A pinned node decouples the edges on its two sides (J M^-1 J^T has no entry
-    // between them), so every run of free nodes with its pinned neighbours is its
-    // own problem: solved, line-searched and, if Newton stalls, swept on its own.
-    // (One merit over the whole chain let a single badly conditioned run shrink
-    // every run's step and stall them all.)
-    double worst = 0.0;
-    for (int a = first; a <= last;) {
-        if (invMass[a] <= 0) {
-            ++a;
-            continue;
-        }
-        int b = a;
-        while (b + 1 <= last && invMass[b + 1] > 0) ++b;
-        const int from = std::max(a - 1, first), to = std::min(b + 1, last);
-        a = b + 1;
-        if (to <= from) continue;
-        double err = newton(x, rest, invMass, from, to, w, std::min(maxIterations, 20), tolerance);
-        if (!(err < tolerance)) {
-            sweepRuns(x, rest, invMass, from, to, false, tolerance);
-            err = newton(x, rest, invMass, from, to, w, maxIterations, tolerance);
-        }
-        worst = std::max(worst, err);
-    }
-    return worst;
+    double err = newton(x, rest, invMass, first, last, w, std::min(maxIterations, 20), tolerance);
+    if (err < tolerance) return err;
+    sweepRuns(x, rest, invMass, first, last, false, tolerance);
+    return newton(x, rest, invMass, first, last, w, maxIterations, tolerance);
 }
 
 }  // namespace simcore::detail
