@@ -229,6 +229,7 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
                 const double l = rest[i];
                 const double c = ((x[i + 1] - x[i]).squaredNorm() - l * l) / (2.0 * l * l);
                 merit += c * c;
+                if (!(merit < merit0)) break;  // the terms are >= 0: this try has failed already
             }
             if (merit < merit0) break;
         }
