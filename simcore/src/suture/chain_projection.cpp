@@ -154,6 +154,7 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
     double err = 0.0, errThreeAgo = 1e300, err1 = 1e300, err2 = 1e300;
     for (int it = 0; it <= maxIterations; ++it) {
         err = 0.0;
+        double merit0 = 0.0;  // sum of squared relative residuals, for the line search
         for (int e = 0; e < m; ++e) {
             const int i = first + e;
             w.d[e] = x[i + 1] - x[i];
@@ -162,7 +163,11 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
             // relative length error to first order.
             const double c = (w.d[e].squaredNorm() - l * l) / (2.0 * l);
             w.rhs[e] = c;
-            if (invMass[i] + invMass[i + 1] > 0) err = std::max(err, std::abs(c) / l);
+            if (invMass[i] + invMass[i + 1] > 0) {
+                const double q = c / l;
+                err = std::max(err, std::abs(q));
+                merit0 += q * q;
+            }
         }
         if (err < tolerance || it == maxIterations) break;
         // Stalled (an infeasible or badly conditioned set): stop spending
@@ -181,12 +186,11 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
             }
             // A tiny floor keeps collapsed edges (zero length) solvable.
             w.diag[e] = wsum * std::max(w.d[e].squaredNorm() / (l * l), 1e-6);
-            w.off[e] = e + 1 < m ? -invMass[i + 1] * w.d[e].dot(w.d[e + 1]) / (l * rest[i + 1]) : 0.0;
+            // Rows of edges whose both nodes are pinned carry no coupling.
+            w.off[e] = e + 1 < m && invMass[i + 1] + invMass[i + 2] > 0
+                           ? -invMass[i + 1] * w.d[e].dot(w.d[e + 1]) / (l * rest[i + 1])
+                           : 0.0;
         }
-        // Rows of edges whose both nodes are pinned carry no coupling.
-        for (int e = 0; e + 1 < m; ++e)
-            if (invMass[first + e] + invMass[first + e + 1] <= 0 || invMass[first + e + 1] + invMass[first + e + 2] <= 0)
-                w.off[e] = 0.0;
         // Thomas algorithm; the matrix is symmetric positive definite.
         double b = w.diag[0];
         w.cp[0] = w.off[0] / b;
@@ -206,9 +210,6 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
         // can overshoot: backtrack on the sum of squared residuals.
         w.x0.assign(x.begin() + first, x.begin() + last + 1);
         w.dx.resize(m + 1);
-        double merit0 = 0.0;
-        for (int e = 0; e < m; ++e)
-            if (invMass[first + e] + invMass[first + e + 1] > 0) merit0 += (w.rhs[e] / rest[first + e]) * (w.rhs[e] / rest[first + e]);
         for (int e = 0; e <= m; ++e) {
             const int i = first + e;
             Vec3 g = Vec3::Zero();
@@ -228,6 +229,7 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
                 const double l = rest[i];
                 const double c = ((x[i + 1] - x[i]).squaredNorm() - l * l) / (2.0 * l * l);
                 merit += c * c;
+                if (!(merit < merit0)) break;  // the terms are >= 0: this try has failed already
             }
             if (merit < merit0) break;
         }
