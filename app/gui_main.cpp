@@ -30,6 +30,7 @@
 #include <QRegularExpression>
 #include <QTimer>
 
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 
@@ -48,6 +49,10 @@ struct ViewingOptions {
 };
 
 void printErr(const QString& s) { std::fprintf(stderr, "%s\n", qPrintable(s)); }
+
+// The simulation's threads give way to the display's when the two cores are short
+// (docs/viewport.md, Frame pacing): MICROSIM_SIM_NICE overrides, 0 for equal shares.
+constexpr int kSimulationNice = 0;
 
 int showViewer(const ViewingOptions& o, ui::SnapshotSource& source, ui::StaticSnapshotSource* editable);
 
@@ -88,6 +93,8 @@ int runSimulatedView(const ViewingOptions& o)
         simcore::SimulationOptions so;
         so.loop.realtime = true;
         so.mode = simcore::StageMode::Threaded;
+        so.loop.threadNice = kSimulationNice;
+        if (qEnvironmentVariableIsSet("MICROSIM_SIM_NICE")) so.loop.threadNice = qEnvironmentVariableIntValue("MICROSIM_SIM_NICE");
         simcore::Simulation sim(scene.def, so, feed);
         feed.attach(sim);
         ui::RuntimeSnapshotSource source(sim.loop().snapshots());
@@ -95,6 +102,21 @@ int runSimulatedView(const ViewingOptions& o)
         const int rc = showViewer(o, source, nullptr);
         sim.loop().stop();
         sim.loop().join();
+        if (o.fpsReport) {
+            // The simulation's side of the run, for the measurements (docs/viewport.md): how
+            // far it kept up with the clock beside the renderer and what publishing cost.
+            const simcore::LoopStats& st = sim.loop().stats();
+            const double n = std::max<double>(1.0, double(st.snapshots));
+            QJsonObject j{{QStringLiteral("time_s"), st.time_s},
+                          {QStringLiteral("wall_s"), st.wallTime_s},
+                          {QStringLiteral("steps"), double(st.steps)},
+                          {QStringLiteral("max_lag_s"), st.maxLag_s},
+                          {QStringLiteral("snapshots"), double(st.snapshots)},
+                          {QStringLiteral("publish_ms_mean"), st.publishTime_s / n * 1e3},
+                          {QStringLiteral("publish_ms_max"), st.maxPublish_s * 1e3},
+                          {QStringLiteral("nice"), so.loop.threadNice}};
+            std::fprintf(stderr, "%s\n", QJsonDocument(QJsonObject{{QStringLiteral("simulation"), j}}).toJson(QJsonDocument::Compact).constData());
+        }
         return rc;
     } catch (const curriculum::LoadError& e) {
         printErr(QApplication::translate("main", "The scene or autopilot cannot be loaded: %1").arg(e.message()));

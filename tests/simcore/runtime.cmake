@@ -6,3 +6,4 @@ microsim_add_test(tst_simulation SOURCES tst_simulation.cpp LIBS simcore LABEL s
 microsim_add_test(tst_autopilot SOURCES tst_autopilot.cpp LIBS simcore LABEL simcore)
 microsim_add_test(tst_stitch_autopilot SOURCES tst_stitch_autopilot.cpp LIBS simcore LABEL simcore TIMEOUT 900)
 microsim_add_test(tst_knot_tying SOURCES tst_knot_tying.cpp LIBS simcore LABEL simcore)
+microsim_add_test(tst_snapshot_publishing SOURCES tst_snapshot_publishing.cpp LIBS simcore LABEL simcore)

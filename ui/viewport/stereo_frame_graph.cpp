@@ -4,6 +4,7 @@
 #include <Qt3DRender/QCameraSelector>
 #include <Qt3DRender/QClearBuffers>
 #include <Qt3DRender/QFilterKey>
+#include <Qt3DRender/QNoDraw>
 #include <Qt3DRender/QRenderCapture>
 #include <Qt3DRender/QRenderPassFilter>
 #include <Qt3DRender/QRenderSurfaceSelector>
@@ -13,6 +14,12 @@
 namespace ui::viewport {
 
 namespace {
+
+// The window's depth buffer is 24-bit depth + 8-bit stencil in one word. Nothing
+// uses the stencil, but clearing the depth alone makes llvmpipe keep the stencil
+// byte of every pixel (a read-modify-write loop: a quarter of a mono frame's CPU,
+// measured); clearing both is one plain fill of the words.
+constexpr auto kDepthClear = Qt3DRender::QClearBuffers::DepthStencilBuffer;
 
 Qt3DRender::QFrameGraphNode* passFilter(const QString& pass, Qt3DRender::QFrameGraphNode* parent)
 {
@@ -33,7 +40,7 @@ void eyeBranch(Qt3DRender::QFrameGraphNode* parent, const QRectF& rect, Qt3DRend
     Qt3DRender::QFrameGraphNode* at = vp;
     if (clearDepth) {
         auto* clear = new Qt3DRender::QClearBuffers(at);
-        clear->setBuffers(Qt3DRender::QClearBuffers::DepthBuffer);
+        clear->setBuffers(kDepthClear);
         at = clear;
     }
     auto* sel = new Qt3DRender::QCameraSelector(at);
@@ -60,11 +67,11 @@ StereoFrameGraph::StereoFrameGraph(QObject* surface, const EyeCameras& cameras, 
     auto* clearVp = new Qt3DRender::QViewport(techniques);
     clearVp->setNormalizedRect(QRectF(0, 0, 1, 1));
     clear_ = new Qt3DRender::QClearBuffers(clearVp);
-    clear_->setBuffers(Qt3DRender::QClearBuffers::ColorDepthBuffer);
+    clear_->setBuffers(Qt3DRender::QClearBuffers::ColorDepthStencilBuffer);
     clear_->setClearColor(clearColour);
     auto* clearCam = new Qt3DRender::QCameraSelector(clear_);
     clearCam->setCamera(cameras.centre);
-    passFilter(QStringLiteral("none"), clearCam);
+    new Qt3DRender::QNoDraw(clearCam);  // no render commands are gathered for it
 
     // 2. Eye branches (replaced by setMode).
     eyesSlot_ = new Qt3DRender::QFrameGraphNode(techniques);
@@ -75,7 +82,7 @@ StereoFrameGraph::StereoFrameGraph(QObject* surface, const EyeCameras& cameras, 
     captureVp->setNormalizedRect(QRectF(0, 0, 1, 1));
     auto* captureCam = new Qt3DRender::QCameraSelector(captureVp);
     captureCam->setCamera(cameras.centre);
-    passFilter(QStringLiteral("none"), captureCam);
+    new Qt3DRender::QNoDraw(captureCam);
 
     setMode(StereoMode::Mono);
 }

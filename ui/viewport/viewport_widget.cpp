@@ -225,10 +225,15 @@ ViewportWidget::ViewportWidget(QWidget* parent) : QWidget(parent), d(std::make_u
     d->window = new Qt3DExtras::Qt3DWindow(nullptr, Qt3DRender::API::OpenGL);
     {
         // Qt3DWindow asks for 4x multisampling; a software rasteriser pays for every
-        // sample of every clear, depth test and resolve.
+        // sample of every clear, depth test and resolve. It also makes its format the
+        // application's default, and Qt3D's renderer creates its OpenGL context from
+        // the default: with the window's format alone the context, and with it Mesa's
+        // drawable, stayed 4x, and every frame ended in a full-screen resolve (four
+        // texel fetches per pixel, a third of a mono frame's CPU; measured). Both go.
         QSurfaceFormat f = d->window->requestedFormat();
         f.setSamples(qEnvironmentVariableIntValue("MICROSIM_VIEWPORT_SAMPLES"));
         d->window->setFormat(f);
+        QSurfaceFormat::setDefaultFormat(f);
     }
     // The display draws as fast as the screen allows, never waiting on the simulation.
     d->window->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::Always);

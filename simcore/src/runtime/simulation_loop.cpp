@@ -2,11 +2,35 @@
 
 #include <simcore/definition_error.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <limits>
 #include <utility>
 
+#if defined(__linux__)
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
+
 namespace simcore {
+
+namespace {
+
+// Lowers the calling thread's priority only (Linux: a thread id is a process id for
+// setpriority); threads it starts afterwards inherit it.
+void lowerThreadPriority([[maybe_unused]] int increment)
+{
+#if defined(__linux__)
+    if (increment <= 0) return;
+    const pid_t tid = gettid();
+    errno = 0;
+    const int current = getpriority(PRIO_PROCESS, static_cast<id_t>(tid));
+    if (errno == 0) setpriority(PRIO_PROCESS, static_cast<id_t>(tid), std::min(19, current + increment));
+#endif
+}
+
+}  // namespace
 
 void validate(const SimulationLoopDef& def)
 {
@@ -15,6 +39,9 @@ void validate(const SimulationLoopDef& def)
         throw DefinitionError("SimulationLoopDef.duration_s", "must be finite and not negative");
     if (!(def.lagThreshold_s > 0)) throw DefinitionError("SimulationLoopDef.lagThreshold_s", "must be positive");
     if (def.publishEverySteps == 0) throw DefinitionError("SimulationLoopDef.publishEverySteps", "must be at least 1");
+    if (!(def.publishInterval_s >= 0 && std::isfinite(def.publishInterval_s)))
+        throw DefinitionError("SimulationLoopDef.publishInterval_s", "must be finite and not negative");
+    if (def.threadNice < 0 || def.threadNice > 19) throw DefinitionError("SimulationLoopDef.threadNice", "must be in [0, 19]");
 }
 
 SimulationLoop::SimulationLoop(const SimulationLoopDef& def, SampleFeed& feed, StageRunner& runner, RecordingWriter* recorder)
@@ -58,6 +85,7 @@ LoopStats SimulationLoop::run()
         stats_ = LoopStats{};
         inLag_ = false;
         epoch_ = std::chrono::steady_clock::now();
+        lastPublish_ = epoch_;
         pausedTotalNs_ = 0;
         simTime_ = 0.0;
         feed_.start(makeClock());
@@ -92,6 +120,8 @@ void SimulationLoop::start()
 {
     stopRequested_ = false;
     thread_ = std::jthread([this] {
+        // Before run(): the stage threads it starts inherit the priority.
+        lowerThreadPriority(def_.threadNice);
         try {
             run();
         } catch (...) {
@@ -168,6 +198,8 @@ void SimulationLoop::prepare(StepContext& ctx)
 
 void SimulationLoop::publish(const StepContext& ctx)
 {
+    const auto t0 = std::chrono::steady_clock::now();
+    lastPublish_ = t0;
     RenderSnapshot& s = snapshots_.back();
     s.id = ++snapshotId_;
     s.time_s = ctx.time_s;
@@ -187,6 +219,9 @@ void SimulationLoop::publish(const StepContext& ctx)
     }
     snapshots_.publish();
     ++stats_.snapshots;
+    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    stats_.publishTime_s += took;
+    stats_.maxPublish_s = std::max(stats_.maxPublish_s, took);
 }
 
 bool SimulationLoop::boundary(StepContext& ctx)
@@ -196,8 +231,14 @@ bool SimulationLoop::boundary(StepContext& ctx)
     stats_.steps = ctx.step + 1;
     stats_.time_s = ctx.time_s;
     const bool last = stats_.steps >= totalSteps_ || stopRequested_.load() || restartRequested_.load();
-    if (last || stats_.steps % def_.publishEverySteps == 0) publish(ctx);
-    if (last) return false;
+    bool due = last || stats_.steps % def_.publishEverySteps == 0;
+    if (!due && def_.realtime && def_.publishInterval_s > 0)
+        due = std::chrono::duration<double>(std::chrono::steady_clock::now() - lastPublish_).count() >= def_.publishInterval_s;
+    if (due) publish(ctx);
+    if (last) {
+        stats_.wallTime_s = wallNow();
+        return false;
+    }
     if (paused_.load()) {
         const auto t0 = std::chrono::steady_clock::now();
         std::unique_lock lock(pauseMutex_);

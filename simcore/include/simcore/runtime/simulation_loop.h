@@ -27,6 +27,13 @@ struct SimulationLoopDef {
     double lagThreshold_s = 0.05;       // real-time lag above this raises a Lag event and invalidates the run, s
     double duration_s = 0.0;            // simulated time to run, s; 0: until the feed ends (needs a finite feed)
     std::uint32_t publishEverySteps = 16;  // snapshot every N steps (~60 Hz at 1 ms) and at the end
+    // Real-time only: a snapshot also once this much wall time has passed since the
+    // last, so a simulation behind the clock still hands the display a fresh state
+    // for every frame; s; 0: by steps only. Snapshots never feed back into a step.
+    double publishInterval_s = 1.0 / 120.0;
+    // Nice increment (POSIX) of the loop's thread and the stage threads it starts:
+    // > 0 lets the display's threads go first when the cores are short; 0: unchanged.
+    int threadNice = 0;
     InstrumentInputDef input;
 };
 void validate(const SimulationLoopDef& def);
@@ -37,6 +44,9 @@ struct LoopStats {
     double maxLag_s = 0.0;         // real-time only: worst lag behind the wall clock, s
     std::uint64_t lagSteps = 0;    // steps that started later than lagThreshold_s
     std::uint64_t snapshots = 0;   // snapshots published
+    double publishTime_s = 0.0;    // wall time spent filling and publishing them, s
+    double maxPublish_s = 0.0;     // the longest one, s
+    double wallTime_s = 0.0;       // wall time of the attempt, pauses excluded, s
 };
 
 class SimulationLoop {
@@ -106,6 +116,7 @@ private:
     LoopStats stats_;
     TripleBuffer<RenderSnapshot> snapshots_;
     std::uint64_t snapshotId_ = 0;
+    std::chrono::steady_clock::time_point lastPublish_;
     double endTime_s_ = 0.0;
     bool inLag_ = false;
 
