@@ -50,8 +50,10 @@ struct ViewingOptions {
 
 void printErr(const QString& s) { std::fprintf(stderr, "%s\n", qPrintable(s)); }
 
-// The simulation's threads give way to the display's when the two cores are short
-// (docs/viewport.md, Frame pacing): MICROSIM_SIM_NICE overrides, 0 for equal shares.
+// Nice increment of the simulation's threads. Measured (docs/viewport.md, Frame
+// pacing): a positive value did not raise the frame rate and let the machine's other
+// processes starve the simulation of steps, so the display showed fewer new states.
+// MICROSIM_SIM_NICE=N overrides, for measuring.
 constexpr int kSimulationNice = 0;
 
 int showViewer(const ViewingOptions& o, ui::SnapshotSource& source, ui::StaticSnapshotSource* editable);
