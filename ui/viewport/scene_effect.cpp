@@ -2,6 +2,7 @@
 
 #include <Qt3DRender/QColorMask>
 #include <Qt3DRender/QCullFace>
+#include <Qt3DRender/QDepthRange>
 #include <Qt3DRender/QDepthTest>
 #include <Qt3DRender/QFilterKey>
 #include <Qt3DRender/QGraphicsApiFilter>
@@ -129,7 +130,17 @@ SceneEffect::SceneEffect(Shadow shadow, Qt3DCore::QNode* parent, bool shaded) : 
             if (program == planar && shadow == Shadow::None) continue;
             if (program == shading && !shaded) continue;
             Qt3DRender::QRenderPass* pass = makePass(QString::fromLatin1(e.name), program, technique);
-            if (!(e.red && e.greenBlue)) addMask(pass, e.red, e.greenBlue);
+            if (!(e.red && e.greenBlue)) {
+                addMask(pass, e.red, e.greenBlue);
+                // Anaglyph: each eye keeps to its own half of the depth range, the right
+                // eye's nearer, so the right eye's fragments always pass the left eye's
+                // depths and test only against their own: no full-screen depth clear is
+                // needed between the eyes.
+                auto* range = new Qt3DRender::QDepthRange(pass);
+                range->setNearValue(e.red ? 0.5 : 0.0);
+                range->setFarValue(e.red ? 1.0 : 0.5);
+                pass->addRenderState(range);
+            }
             // Shading: every surface is wound counter-clockwise seen from outside its
             // material (simcore's vessels and instruments, our tubes), so faces turned
             // away are always hidden behind others; the lumen, seen from the cavity,

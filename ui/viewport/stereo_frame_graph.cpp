@@ -109,7 +109,8 @@ void StereoFrameGraph::setMode(StereoMode mode)
         break;
     case StereoMode::Anaglyph:
         eyeBranch(eyes_, QRectF(0, 0, 1, 1), cameras_.left, QStringLiteral("left"), false);
-        eyeBranch(eyes_, QRectF(0, 0, 1, 1), cameras_.right, QStringLiteral("right"), true);
+        // No depth clear between the eyes: their passes use disjoint depth ranges.
+        eyeBranch(eyes_, QRectF(0, 0, 1, 1), cameras_.right, QStringLiteral("right"), false);
         break;
     case StereoMode::QuadBuffer:
         // Qt3D 6.4 has no frame-graph node that selects GL_BACK_LEFT / GL_BACK_RIGHT,
