@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace simcore {
 
@@ -67,6 +68,8 @@ void CollisionStage::build()
 {
     world_ = std::make_unique<CollisionWorld>();
     vesselObject_.assign(scene_.vessels.size(), -1);
+    vesselSeen_.assign(scene_.vessels.size(), {});
+    vesselMoved_.assign(scene_.vessels.size(), {});
     needleObject_ = -1;
     instrumentObject_ = {-1, -1};
     const bool pierceable = suture_ && tissue_;
@@ -86,6 +89,7 @@ void CollisionStage::build()
             od.name = tissue_->vesselName(v);
             od.primitives = trianglePrimitives(tissue_->mesh(v).triangles);
             vesselObject_[v] = world_->addObject(od, tissue_->output().previous().positions[v]);
+            vesselSeen_[v] = tissue_->output().previous().positions[v];
             world_->addInteraction({"needle_tip", od.name, true});
         }
     for (int h = 0; h < kInstrumentCount; ++h) {
@@ -128,6 +132,22 @@ void CollisionStage::placeInstruments(const StepContext& ctx)
     }
 }
 
+void CollisionStage::setVesselPositions(int v, const std::vector<Vec3>& x)
+{
+    // A sleeping vessel keeps its shape and a poke moves a few nodes: naming the nodes
+    // whose bits changed lets the tree refit only what they touch. The spheres equal a
+    // full refit's bit for bit (docs/collision.md), so the contacts do too.
+    std::vector<Vec3>& seen = vesselSeen_[v];
+    std::vector<std::int32_t>& moved = vesselMoved_[v];
+    moved.clear();
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if (std::memcmp(&x[i], &seen[i], sizeof(Vec3)) != 0) {
+            moved.push_back(static_cast<std::int32_t>(i));
+            seen[i] = x[i];
+        }
+    world_->setPositions(vesselObject_[v], x, moved);
+}
+
 void CollisionStage::step(const StepContext& ctx)
 {
     CollisionOutput& out = out_.current();
@@ -140,7 +160,7 @@ void CollisionStage::step(const StepContext& ctx)
         world_->setPositions(needleObject_, needleTip_);
         const TissueOutput& t = tissue_->output().previous();
         for (std::size_t v = 0; v < vesselObject_.size(); ++v)
-            if (vesselObject_[v] >= 0) world_->setPositions(vesselObject_[v], t.positions[v]);
+            if (vesselObject_[v] >= 0) setVesselPositions(static_cast<int>(v), t.positions[v]);
     }
     placeInstruments(ctx);
     const Contacts& c = world_->step();

@@ -31,6 +31,7 @@ public:
 private:
     void build();
     void placeInstruments(const StepContext& ctx);
+    void setVesselPositions(int v, const std::vector<Vec3>& x);
 
     const SceneDef& scene_;
     Hands hands_;
@@ -38,6 +39,8 @@ private:
     const SutureStage* suture_;
     std::unique_ptr<CollisionWorld> world_;
     std::vector<int> vesselObject_;          // world object of each vessel, -1 when absent
+    std::vector<std::vector<Vec3>> vesselSeen_;           // each vessel's positions as the world last saw them
+    std::vector<std::vector<std::int32_t>> vesselMoved_;  // nodes that changed since, this step
     int needleObject_ = -1;
     std::vector<Vec3> needleTip_;            // the tip edge's two nodes
     Vec3 prevTip_ = Vec3::Zero();            // the tip at the last step

@@ -21,6 +21,31 @@ MassSpringState settle(const MassSpringTemplate& mesh, const Vec3& gravity)
     return s;
 }
 
+// The nodes of x that may lie inside either jaw of a tool at `pose`: those within
+// the bounding sphere of a jaw box. pokeNodes transforms every node into the tool
+// frame and tests both boxes; a node outside both spheres (by far more than the
+// rounding of that transform: 1e-6 mm) cannot be inside a box, so testing only the
+// candidates gives the same nodes at the same pushed positions, in the same order.
+void jawCandidates(const ToolDef& def, const Pose& pose, double opening, const std::vector<Vec3>& x,
+                   std::vector<std::int32_t>& nodes, std::vector<Vec3>& points)
+{
+    nodes.clear();
+    points.clear();
+    Vec3 centre[2];
+    for (int k = 0; k < 2; ++k) {
+        const JawFrame j = jawFrame(def, opening, k == 0);
+        centre[k] = toSceneFrame(pose, j.hinge + 0.5 * j.length_mm * j.along - 0.5 * j.thickness_mm * j.inward);
+    }
+    const double r = 0.5 * std::sqrt(def.jawLength_mm * def.jawLength_mm + def.jawWidth_mm * def.jawWidth_mm +
+                                     def.jawThickness_mm * def.jawThickness_mm) + 1e-6;
+    const double r2 = r * r;
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if ((x[i] - centre[0]).squaredNorm() <= r2 || (x[i] - centre[1]).squaredNorm() <= r2) {
+            nodes.push_back(static_cast<std::int32_t>(i));
+            points.push_back(x[i]);
+        }
+}
+
 bool finite(const std::vector<Vec3>& x)
 {
     for (const Vec3& p : x)
@@ -134,11 +159,14 @@ void TissueStage::applyPokes(const StepContext& ctx, std::vector<std::vector<std
         const InstrumentState& st = ctx.instruments[h];
         for (int v : hand.vessels) {
             Vessel& ves = vessels_[v];
-            for (const PokedNode& p : pokeNodes(hand.def->tool, st.pose, st.jaw, ves.state.positions)) {
-                if (ves.state.constrained(ves.built.mesh, p.node)) continue;
-                ves.state.positions[p.node] = p.position;
-                ves.state.held[p.node] = 1;  // for this step's solve only
-                poked[v].push_back(p.node);
+            jawCandidates(hand.def->tool, st.pose, st.jaw, ves.state.positions, pokeCandidates_, pokeCandidatePoints_);
+            if (pokeCandidates_.empty()) continue;
+            for (const PokedNode& p : pokeNodes(hand.def->tool, st.pose, st.jaw, pokeCandidatePoints_)) {
+                const std::int32_t node = pokeCandidates_[p.node];
+                if (ves.state.constrained(ves.built.mesh, node)) continue;
+                ves.state.positions[node] = p.position;
+                ves.state.held[node] = 1;  // for this step's solve only
+                poked[v].push_back(node);
                 touched[v] = 1;
             }
         }

@@ -61,6 +61,8 @@ private:
     Vec3 gravity_;
     std::vector<Vessel> vessels_;
     std::array<Grip, kInstrumentCount> grips_;
+    std::vector<std::int32_t> pokeCandidates_;  // applyPokes() workspace: nodes near a jaw
+    std::vector<Vec3> pokeCandidatePoints_;     // and their positions
     DoubleBuffered<TissueOutput> out_;
 };
 
