@@ -115,6 +115,9 @@ struct GridMultigrid::Level {
 
 struct GridMultigrid::Coarsest {
     Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt;
+    // Pattern of the matrix the symbolic analysis was made for (compressed columns).
+    std::vector<int> outer, inner;
+    bool analysed = false;
 };
 
 GridMultigrid::GridMultigrid(const NodeGrid& grid, std::vector<int> dof, int dofCount, const GridMultigridDef& def)
@@ -205,7 +208,11 @@ void GridMultigrid::setOperator(const Eigen::SparseMatrix<double>& a, const std:
         f.p.resize(3 * f.blocks, 3 * c.blocks);
         f.p.setFromTriplets(t.begin(), t.end());
         f.pt = f.p.transpose();
-        c.a = (f.pt * (f.a * f.p)).pruned();
+        // The conservative product, then exact zeros dropped: the same sums in the same
+        // order as Eigen's pruning product (.pruned()), whose per-column linked-list
+        // accumulator made this product most of a rebuild's cost.
+        c.a = f.pt * (f.a * f.p);
+        c.a.prune(0.0);
         // Coarse nodes without support (every fine node around them fixed or held):
         // identity rows so the level stays positive definite.
         std::vector<std::uint8_t> has(c.blocks, 0);
@@ -226,7 +233,10 @@ void GridMultigrid::setOperator(const Eigen::SparseMatrix<double>& a, const std:
 
     // Smoother bounds: lambda_max of D^-1 A by power iteration (deterministic start),
     // with a margin; the coarsest level is factored instead.
-    for (std::size_t l = 0; l + 1 < levels_.size(); ++l) {
+    // The finest level's bounds come from the link blocks when they are set (the
+    // setFineBlocks() call below replaces them), so they are not estimated then.
+    const bool fineFromBlocks = fineBlocks_ && fineBlocks_->size() == linkDofs_.size() && levels_.size() > 1;
+    for (std::size_t l = fineFromBlocks ? 1 : 0; l + 1 < levels_.size(); ++l) {
         Level& lv = levels_[l];
         lv.dinv = inverseDiagonalBlocks(lv.a);
         Eigen::VectorXd x(3 * lv.blocks), y, z;
@@ -240,7 +250,7 @@ void GridMultigrid::setOperator(const Eigen::SparseMatrix<double>& a, const std:
         }
         lv.lambdaMax = 1.1 * lambda;
     }
-    coarsest_->llt.compute(levels_.back().a);
+    factorCoarsest();
     if (coarsest_->llt.info() != Eigen::Success) {
         // A floating mesh (no clamp, nothing held): rigid motions make the stiffness
         // singular. Shift the coarsest level like the Cholesky preconditioner does; the
@@ -250,11 +260,32 @@ void GridMultigrid::setOperator(const Eigen::SparseMatrix<double>& a, const std:
         for (int i = 0; i < shifted.rows(); ++i) diag = std::max(diag, shifted.coeff(i, i));
         for (int i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) += 1e-2 * diag;
         coarsest_->llt.compute(shifted);
+        coarsest_->analysed = false;  // the analysis is now the shifted matrix's
         if (coarsest_->llt.info() != Eigen::Success)
             throw DefinitionError("GridMultigrid.setOperator", "coarsest operator is not positive semi-definite");
     }
     updateFineDofs();
     if (fineBlocks_ && fineBlocks_->size() == linkDofs_.size()) setFineBlocks(*fineBlocks_);
+}
+
+void GridMultigrid::factorCoarsest()
+{
+    // The fill-reducing ordering and the factor's structure depend on the pattern
+    // alone: a held set that changes the coarsest level's values but not its pattern
+    // (most changes do) reuses them, and the factor is the one compute() would give.
+    const Eigen::SparseMatrix<double>& a = levels_.back().a;
+    Coarsest& c = *coarsest_;
+    const bool samePattern = c.analysed && c.outer.size() == static_cast<std::size_t>(a.outerSize() + 1) &&
+                             c.inner.size() == static_cast<std::size_t>(a.nonZeros()) &&
+                             std::equal(c.outer.begin(), c.outer.end(), a.outerIndexPtr()) &&
+                             std::equal(c.inner.begin(), c.inner.end(), a.innerIndexPtr());
+    if (!samePattern) {
+        c.llt.analyzePattern(a);
+        c.outer.assign(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1);
+        c.inner.assign(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros());
+        c.analysed = true;
+    }
+    c.llt.factorize(a);
 }
 
 void GridMultigrid::setFineLinks(const std::vector<std::array<int, 2>>& linkDofs)

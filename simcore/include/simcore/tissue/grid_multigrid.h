@@ -83,6 +83,7 @@ private:
     std::vector<std::array<int, 2>> fineDofs_;  // link ends, inactive ones as -1
     const std::vector<Eigen::Matrix3d>* fineBlocks_ = nullptr;
     void updateFineDofs();
+    void factorCoarsest();
     void checkDef() const;
 };
 
