@@ -140,11 +140,12 @@ void CollisionStage::setVesselPositions(int v, const std::vector<Vec3>& x)
     std::vector<Vec3>& seen = vesselSeen_[v];
     std::vector<std::int32_t>& moved = vesselMoved_[v];
     moved.clear();
-    for (std::size_t i = 0; i < x.size(); ++i)
-        if (std::memcmp(&x[i], &seen[i], sizeof(Vec3)) != 0) {
-            moved.push_back(static_cast<std::int32_t>(i));
-            seen[i] = x[i];
-        }
+    if (std::memcmp(x.data(), seen.data(), x.size() * sizeof(Vec3)) != 0)
+        for (std::size_t i = 0; i < x.size(); ++i)
+            if (std::memcmp(&x[i], &seen[i], sizeof(Vec3)) != 0) {
+                moved.push_back(static_cast<std::int32_t>(i));
+                seen[i] = x[i];
+            }
     world_->setPositions(vesselObject_[v], x, moved);
 }
 

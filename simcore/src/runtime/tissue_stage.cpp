@@ -21,12 +21,34 @@ MassSpringState settle(const MassSpringTemplate& mesh, const Vec3& gravity)
     return s;
 }
 
+// Bounding spheres of runs of kChunkNodes consecutive nodes (the builder numbers
+// them ring by ring, so a run is a patch of wall): pokes skip every run that no jaw
+// can reach.
+constexpr std::size_t kChunkNodes = 32;
+
+void boundChunks(const std::vector<Vec3>& x, std::vector<Vec3>& centre, std::vector<double>& radius)
+{
+    const std::size_t n = (x.size() + kChunkNodes - 1) / kChunkNodes;
+    centre.resize(n);
+    radius.resize(n);
+    for (std::size_t c = 0; c < n; ++c) {
+        const std::size_t b = c * kChunkNodes, e = std::min(x.size(), b + kChunkNodes);
+        Vec3 lo = x[b], hi = x[b];
+        for (std::size_t i = b + 1; i < e; ++i) lo = lo.cwiseMin(x[i]), hi = hi.cwiseMax(x[i]);
+        centre[c] = 0.5 * (lo + hi);
+        double r2 = 0.0;
+        for (std::size_t i = b; i < e; ++i) r2 = std::max(r2, (x[i] - centre[c]).squaredNorm());
+        radius[c] = std::sqrt(r2);
+    }
+}
+
 // The nodes of x that may lie inside either jaw of a tool at `pose`: those within
 // the bounding sphere of a jaw box. pokeNodes transforms every node into the tool
 // frame and tests both boxes; a node outside both spheres (by far more than the
 // rounding of that transform: 1e-6 mm) cannot be inside a box, so testing only the
 // candidates gives the same nodes at the same pushed positions, in the same order.
 void jawCandidates(const ToolDef& def, const Pose& pose, double opening, const std::vector<Vec3>& x,
+                   const std::vector<Vec3>& chunkCentre, const std::vector<double>& chunkRadius,
                    std::vector<std::int32_t>& nodes, std::vector<Vec3>& points)
 {
     nodes.clear();
@@ -39,11 +61,18 @@ void jawCandidates(const ToolDef& def, const Pose& pose, double opening, const s
     const double r = 0.5 * std::sqrt(def.jawLength_mm * def.jawLength_mm + def.jawWidth_mm * def.jawWidth_mm +
                                      def.jawThickness_mm * def.jawThickness_mm) + 1e-6;
     const double r2 = r * r;
-    for (std::size_t i = 0; i < x.size(); ++i)
-        if ((x[i] - centre[0]).squaredNorm() <= r2 || (x[i] - centre[1]).squaredNorm() <= r2) {
-            nodes.push_back(static_cast<std::int32_t>(i));
-            points.push_back(x[i]);
-        }
+    for (std::size_t c = 0; c < chunkCentre.size(); ++c) {
+        const double reach = r + chunkRadius[c] + 1e-6;
+        if ((chunkCentre[c] - centre[0]).squaredNorm() > reach * reach &&
+            (chunkCentre[c] - centre[1]).squaredNorm() > reach * reach)
+            continue;
+        const std::size_t b = c * kChunkNodes, e = std::min(x.size(), b + kChunkNodes);
+        for (std::size_t i = b; i < e; ++i)
+            if ((x[i] - centre[0]).squaredNorm() <= r2 || (x[i] - centre[1]).squaredNorm() <= r2) {
+                nodes.push_back(static_cast<std::int32_t>(i));
+                points.push_back(x[i]);
+            }
+    }
 }
 
 bool finite(const std::vector<Vec3>& x)
@@ -81,7 +110,10 @@ void TissueStage::reset()
         v.state = v.settled;
         v.state.externalForces.assign(v.state.positions.size(), Vec3::Zero());
         v.lastForces = v.state.externalForces;
+        v.forcesZero = v.lastForcesZero = true;
         v.awake = false;
+        v.unchangedSteps = 2;  // out_.reset() fills both buffers
+        v.chunksValid = false;
         v.strain = maxStrain(v);
         init.positions.push_back(v.state.positions);
         init.held.push_back(v.state.held);
@@ -144,7 +176,7 @@ void TissueStage::applyGrips(const StepContext& ctx, std::vector<std::uint8_t>& 
         for (const auto& [v, g] : grip.nodes) {
             Vec3& x = vessels_[v].state.positions[g.node];
             const Vec3 target = heldPosition(st.pose, g);
-            if (target != x) touched[v] = 1;
+            if (target != x) touched[v] = 1, vessels_[v].chunksValid = false;
             x = target;
         }
     }
@@ -159,7 +191,12 @@ void TissueStage::applyPokes(const StepContext& ctx, std::vector<std::vector<std
         const InstrumentState& st = ctx.instruments[h];
         for (int v : hand.vessels) {
             Vessel& ves = vessels_[v];
-            jawCandidates(hand.def->tool, st.pose, st.jaw, ves.state.positions, pokeCandidates_, pokeCandidatePoints_);
+            if (!ves.chunksValid) {
+                boundChunks(ves.state.positions, ves.chunkCentre, ves.chunkRadius);
+                ves.chunksValid = true;
+            }
+            jawCandidates(hand.def->tool, st.pose, st.jaw, ves.state.positions, ves.chunkCentre, ves.chunkRadius,
+                          pokeCandidates_, pokeCandidatePoints_);
             if (pokeCandidates_.empty()) continue;
             for (const PokedNode& p : pokeNodes(hand.def->tool, st.pose, st.jaw, pokeCandidatePoints_)) {
                 const std::int32_t node = pokeCandidates_[p.node];
@@ -168,6 +205,7 @@ void TissueStage::applyPokes(const StepContext& ctx, std::vector<std::vector<std
                 ves.state.held[node] = 1;  // for this step's solve only
                 poked[v].push_back(node);
                 touched[v] = 1;
+                ves.chunksValid = false;
             }
         }
     }
@@ -177,10 +215,15 @@ bool TissueStage::applyForces(int v)
 {
     Vessel& ves = vessels_[v];
     auto& f = ves.state.externalForces;
+    static const std::vector<TissueForce> none;
+    const std::vector<TissueForce>& forces = suture_ ? suture_->previous().tissueForces : none;
+    const bool any = std::any_of(forces.begin(), forces.end(), [v](const TissueForce& tf) { return tf.surface == v; });
+    // No thread force now, none before and none at the last solve: nothing to clear or compare.
+    if (!any && ves.forcesZero && ves.lastForcesZero) return false;
     std::fill(f.begin(), f.end(), Vec3::Zero());
-    if (suture_)
-        for (const TissueForce& tf : suture_->previous().tissueForces)
-            if (tf.surface == v && tf.node >= 0 && tf.node < static_cast<std::int32_t>(f.size())) f[tf.node] += tf.force_uN;
+    for (const TissueForce& tf : forces)
+        if (tf.surface == v && tf.node >= 0 && tf.node < static_cast<std::int32_t>(f.size())) f[tf.node] += tf.force_uN;
+    ves.forcesZero = !any;
     // A thread holding steady still changes its force by rounding: only a change
     // above a nanonewton wakes the vessel.
     bool changed = false;
@@ -207,9 +250,6 @@ void TissueStage::step(const StepContext& ctx)
     out.maxStrain = 0.0;
     std::vector<std::uint8_t> touched(vessels_.size(), 0);
     std::vector<std::vector<std::int32_t>> poked(vessels_.size());
-    // The last published shape, before the tools move held nodes: what a failed
-    // solve falls back to (a held node may be where the failure came from).
-    for (Vessel& ves : vessels_) ves.before = ves.state.positions;
     applyGrips(ctx, touched, out);
     applyPokes(ctx, poked, touched);
     out.positions.resize(vessels_.size());
@@ -219,8 +259,11 @@ void TissueStage::step(const StepContext& ctx)
         Vessel& ves = vessels_[v];
         if (applyForces(v)) touched[v] = 1;
         if (touched[v] || ves.awake) {
-            const std::vector<Vec3>& before = ves.before;
+            // The last published shape, before the tools moved held nodes: what a failed
+            // solve falls back to (a held node may be where the failure came from).
+            const std::vector<Vec3>& before = out_.previous().positions[v];
             ves.solver->step(ves.state, solverDef_.iterationsPerStep);
+            ves.chunksValid = false;
             if (!finite(ves.state.positions)) {
                 // Never hand a non-finite shape on: keep the last good one and say so;
                 // the attempt is then unfit for assessment.
@@ -231,6 +274,7 @@ void TissueStage::step(const StepContext& ctx)
             for (std::size_t i = 0; i < before.size(); ++i) motion = std::max(motion, (ves.state.positions[i] - before[i]).norm());
             ves.awake = touched[v] || motion > solverDef_.sleepMotion_mm;
             ves.lastForces = ves.state.externalForces;
+            ves.lastForcesZero = ves.forcesZero;
             for (const TissueEvent& e : ves.solver->events()) {
                 if (e.kind == TissueEvent::Kind::OverStrain)
                     out.events.push_back(SimEvent{ctx.time_s, "tissue_over_strain", {}}
@@ -249,9 +293,19 @@ void TissueStage::step(const StepContext& ctx)
         // A sleeping vessel's shape, and so its strain, is the one last computed.
         if (out.awake[v]) ves.strain = maxStrain(ves);
         out.maxStrain = std::max(out.maxStrain, ves.strain);
-        out.positions[v] = ves.state.positions;
-        out.held[v] = ves.state.held;
+        publish(v, out);
     }
+}
+
+void TissueStage::publish(int v, TissueOutput& out)
+{
+    // Nothing moves a vessel or changes its held nodes without touching it or waking
+    // it; once that has been so for two steps, both buffers already hold its shape.
+    Vessel& ves = vessels_[v];
+    ves.unchangedSteps = out.awake[v] ? 0 : ves.unchangedSteps + 1;
+    if (ves.unchangedSteps >= 2) return;
+    out.positions[v] = ves.state.positions;
+    out.held[v] = ves.state.held;
 }
 
 std::uint64_t TissueStage::stateHash() const

@@ -42,9 +42,14 @@ private:
         MassSpringState state;
         std::unique_ptr<QuasiStaticSolver> solver;
         std::vector<Vec3> lastForces;  // external forces of the last solve, uN
+        bool forcesZero = true;        // state.externalForces is all zero
+        bool lastForcesZero = true;    // and lastForces
         bool awake = false;            // the last solve still moved nodes
         double strain = 0.0;           // largest link strain of the current shape
-        std::vector<Vec3> before;      // positions at the start of the step, before any tool moved a node
+        int unchangedSteps = 0;        // consecutive steps in which nothing moved it
+        std::vector<Vec3> chunkCentre; // bounding spheres of runs of nodes (applyPokes), mm
+        std::vector<double> chunkRadius;
+        bool chunksValid = false;      // they bound the current positions
     };
     struct Grip {
         GraspLatch latch;
@@ -53,6 +58,7 @@ private:
     void applyGrips(const StepContext& ctx, std::vector<std::uint8_t>& touched, TissueOutput& out);
     void applyPokes(const StepContext& ctx, std::vector<std::vector<std::int32_t>>& poked, std::vector<std::uint8_t>& touched);
     bool applyForces(int v);
+    void publish(int v, TissueOutput& out);
     double maxStrain(const Vessel& ves) const;
 
     Hands hands_;
