@@ -101,6 +101,7 @@ private slots:
     void newtonPcgReachesReference();
     void refusesBadInput();
     void floatingVesselStillPreconditions();
+    void fineActiveKeepsHierarchy();
 };
 
 void TstTissueMultigrid::hierarchy()
@@ -194,10 +195,11 @@ void TstTissueMultigrid::newtonPcgReachesReference()
         for (std::size_t i = 0; i < mesh.nodeCount(); ++i) e = std::max(e, (s.positions[i] - ref.positions[i]).norm());
         return e / 0.1;
     };
-    double errs[2];
-    for (int c = 0; c < 2; ++c) {
+    double errs[3];
+    for (int c = 0; c < 3; ++c) {
         PcgNewtonDef def;
         def.preconditioner = c == 0 ? PcgPreconditioner::RestCholesky : PcgPreconditioner::Multigrid;
+        def.keepHierarchy = c == 2;
         def.cgIterations = 20;
         def.cgTolerance = 1e-4;
         PcgNewtonSolver solver(mesh, kGravity, def);
@@ -206,8 +208,10 @@ void TstTissueMultigrid::newtonPcgReachesReference()
         solver.step(s, 25);
         errs[c] = error(s);
     }
-    qInfo("after 25 Newton iterations: Cholesky %.2e, multigrid %.2e of delta", errs[0], errs[1]);
-    QVERIFY2(errs[0] < 1e-8 && errs[1] < 1e-8, qPrintable(QString("%1 %2").arg(errs[0]).arg(errs[1])));
+    qInfo("after 25 Newton iterations: Cholesky %.2e, multigrid %.2e, multigrid keeping its hierarchy %.2e of delta",
+          errs[0], errs[1], errs[2]);
+    QVERIFY2(errs[0] < 1e-8 && errs[1] < 1e-8 && errs[2] < 1e-8,
+             qPrintable(QString("%1 %2 %3").arg(errs[0]).arg(errs[1]).arg(errs[2])));
 }
 
 void TstTissueMultigrid::refusesBadInput()
@@ -259,6 +263,53 @@ void TstTissueMultigrid::floatingVesselStillPreconditions()
     s.positions[a] += Vec3(0, 0, 0.05);
     solver.step(s, 5);
     for (const Vec3& x : s.positions) QVERIFY(x.allFinite());
+}
+
+
+void TstTissueMultigrid::fineActiveKeepsHierarchy()
+{
+    // Coarse levels built with nothing held, the held blocks masked at the finest level
+    // only (setFineActive): still a symmetric positive definite map that is zero on the
+    // held blocks, and PCG with it reaches the masked system's solution.
+    const Problem p = makeProblem();
+    const auto& mesh = p.vessel.mesh;
+    MassSpringState rest = restState(mesh);
+    ForceModel model(mesh, kGravity);
+    std::vector<Eigen::Matrix3d> blocks;
+    model.linkBlocks(rest.positions, rest.broken, blocks);
+    std::vector<std::array<int, 2>> linkDofs(mesh.linkCount());
+    for (std::size_t l = 0; l < linkDofs.size(); ++l) linkDofs[l] = {p.dof[mesh.links[l][0]], p.dof[mesh.links[l][1]]};
+    GridMultigrid mg(mesh.grid, p.dof, p.dofCount);
+    mg.setFineLinks(linkDofs);
+    mg.setOperator(p.k0, std::vector<std::uint8_t>(p.dofCount, 1));
+    mg.setFineActive(p.active);
+    mg.setFineBlocks(blocks);
+
+    Eigen::VectorXd u(p.b.size()), v(p.b.size()), mu, mv;
+    for (int i = 0; i < u.size(); ++i) {
+        u[i] = std::cos(0.37 * i) * (p.active[i / 3] ? 1.0 : 0.0);
+        v[i] = std::sin(0.011 * i + 0.2) * (p.active[i / 3] ? 1.0 : 0.0);
+    }
+    mg.apply(u, mu);
+    mg.apply(v, mv);
+    QVERIFY(std::abs(u.dot(mv) - v.dot(mu)) <= 1e-10 * std::sqrt(u.dot(mu) * v.dot(mv)));
+    QVERIFY(u.dot(mu) > 0.0 && v.dot(mv) > 0.0);
+    for (int a = 0; a < p.dofCount; ++a)
+        if (!p.active[a]) QCOMPARE(mu.segment<3>(3 * a).norm(), 0.0);
+
+    const Eigen::SparseMatrix<double> a = masked(p);
+    Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt(a);
+    const Eigen::VectorXd xc = llt.solve(p.b);
+    GridMultigrid rebuilt(mesh.grid, p.dof, p.dofCount);
+    rebuilt.setOperator(p.k0, p.active);
+    Eigen::VectorXd xk, xr;
+    const int nk = pcg(a, p.b, [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { mg.apply(r, z); }, 1e-8, xk);
+    const int nr = pcg(a, p.b, [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { rebuilt.apply(r, z); }, 1e-8, xr);
+    const double err = (xk - xc).norm() / xc.norm();
+    qInfo("PCG to 1e-8: hierarchy kept %d iterations, rebuilt for the held set %d; |x - x_chol| / |x| = %.2e", nk, nr, err);
+    QVERIFY2(err < 1e-7, qPrintable(QString("error %1").arg(err)));
+    // Three held nodes: the kept hierarchy costs at most a few more iterations.
+    QVERIFY2(nk <= 2 * nr, qPrintable(QString("kept %1 vs rebuilt %2").arg(nk).arg(nr)));
 }
 
 QTEST_GUILESS_MAIN(TstTissueMultigrid)

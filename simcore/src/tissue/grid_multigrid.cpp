@@ -294,6 +294,15 @@ void GridMultigrid::setFineLinks(const std::vector<std::array<int, 2>>& linkDofs
     updateFineDofs();
 }
 
+void GridMultigrid::setFineActive(const std::vector<std::uint8_t>& active)
+{
+    if (active.size() != active_.size())
+        throw DefinitionError("GridMultigrid.setFineActive", "one flag per dof block expected");
+    if (linkDofs_.empty()) throw DefinitionError("GridMultigrid.setFineActive", "needs setFineLinks()");
+    active_ = active;
+    updateFineDofs();
+}
+
 void GridMultigrid::updateFineDofs()
 {
     fineDofs_.resize(linkDofs_.size());

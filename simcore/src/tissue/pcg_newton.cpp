@@ -158,8 +158,18 @@ void PcgNewtonSolver::updateConstraints(const MassSpringState& s)
     if (effectivePreconditioner() == PcgPreconditioner::Multigrid) {
         std::vector<std::uint8_t> active(dofCount_, 1);
         for (int d = 0; d < dofCount_; ++d) active[d] = heldMask_[3 * d] != 0.0;
-        factor_->mg->def() = def_.multigrid;
-        factor_->mg->setOperator(factor_->k0, active);
+        if (def_.keepHierarchy) {
+            if (!hierarchyBuilt_) {
+                factor_->mg->def() = def_.multigrid;
+                factor_->mg->setOperator(factor_->k0, std::vector<std::uint8_t>(dofCount_, 1));
+                hierarchyBuilt_ = true;
+            }
+            factor_->mg->setFineActive(active);
+        } else {
+            factor_->mg->def() = def_.multigrid;
+            factor_->mg->setOperator(factor_->k0, active);
+            hierarchyBuilt_ = false;
+        }
     }
     const int c = static_cast<int>(heldDofs_.size());
     if (c == 0) {

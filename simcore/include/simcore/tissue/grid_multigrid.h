@@ -51,6 +51,12 @@ public:
     // change; the blocks are read by reference (they must outlive the next apply()).
     // Without them the finest level uses setOperator()'s matrix.
     void setFineLinks(const std::vector<std::array<int, 2>>& linkDofs);
+    // Changes the active blocks of the finest level only (its smoother, the masks of
+    // apply()); the coarse levels keep setOperator()'s operators and prolongation, so a
+    // held set that changes every step costs no rebuild. Still a symmetric positive
+    // definite V-cycle (the coarse correction is masked on both sides); call
+    // setFineBlocks() afterwards. Needs setFineLinks().
+    void setFineActive(const std::vector<std::uint8_t>& active);
     void setFineBlocks(const std::vector<Eigen::Matrix3d>& blocks);
 
     // z = one V-cycle applied to r (3 dofCount), from a zero guess; a fixed linear,

@@ -51,6 +51,10 @@ struct PcgNewtonDef {
     int localSweeps = 0;           // sweeps per prepare()
     int localDepth = 3;            // links from the nearest held node
     GridMultigridDef multigrid;    // V-cycle settings (preconditioner Multigrid)
+    // Multigrid: build the coarse levels once, with no node held, and follow held-set
+    // changes at the finest level only (GridMultigrid::setFineActive). Off: every
+    // change rebuilds the hierarchy with the held nodes removed (exact Galerkin levels).
+    bool keepHierarchy = false;
 };
 
 class PcgNewtonSolver final : public QuasiStaticSolver {
@@ -105,6 +109,7 @@ private:
     Eigen::LLT<Eigen::MatrixXd> capacitance_;  // E^T K0^-1 E
     std::vector<std::uint8_t> cachedHeld_;
     PcgPreconditioner cachedPreconditioner_ = PcgPreconditioner::RestCholesky;
+    bool hierarchyBuilt_ = false;          // keepHierarchy: the all-free hierarchy exists
     std::vector<Eigen::Matrix3d> blocks_;
     Eigen::VectorXd heldMask_;             // 0 on held dofs, 1 elsewhere
     std::vector<Vec3> lastX_;              // positions when the solver last finished
