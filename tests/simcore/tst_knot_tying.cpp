@@ -75,6 +75,7 @@ struct TieRun {
     double edgeErrorWound = 0;       // largest edge error until the winding ends
     double shortGraspArc = -1;       // mm from the needle tip where the wound instrument took the thread
     double threadLength = 0;         // mm, needle tip to the tail's end (rest lengths)
+    int workHeldNode = -1;           // thread node nearest the working hand just before its last release
 };
 
 // Turns of the thread (from node `from` to node `to`) about the line through
@@ -185,6 +186,15 @@ TieRun tie(const KnotTyingDef& def, double duration_s = 0.0)
             }
             ++nextThrow;
         }
+        // The node the working hand holds, just before it lets go the last time:
+        // the throw is what lies between it and the short end; the thread
+        // beyond it (the long end's free part and the needle) is no part of it.
+        if (ctx.time_s < lastRelease - def.jaw_s) {
+            const Vec3 hand = ctx.instruments[1 - static_cast<int>(def.wrapHand)].pose.position_mm;
+            double best = 1e9;
+            for (int i = 0; i < int(x->size()); ++i)
+                if (((*x)[i] - hand).norm() < best) best = ((*x)[i] - hand).norm(), r.workHeldNode = i;
+        }
         if (ctx.time_s > lastRelease + 0.05 && ctx.step % 20 == 0) {
             monitor.update(recogniseKnot(*x, Vec3(0.3, 0.2, 1.0)));
             ++r.monitored;
@@ -222,6 +232,8 @@ TieRun tie(const KnotTyingDef& def, double duration_s = 0.0)
             std::printf("  contact d %.3f S node %d (from end %d) long node %d at tool (%.2f %.2f %.2f) holeA %d\n", dmin, si, int(x->size()) - 1 - si, li,
                         cq.x(), cq.y(), cq.z(), holeA);
             const Vec3 e = toToolFrame(jaws, x->back());
+            const std::vector<Vec3> tied(x->begin() + held, x->end());
+            std::printf("  held..end det %lld\n", knotDeterminant(tied, Vec3(0.3, 0.2, 1.0)));
             std::printf("  ring t=%.3f det %lld turns %.2f nearest r %.2f at x %.2f; end at (%.2f %.2f %.2f); hole %d held %d\n", ctx.time_s,
                         knotDeterminant(*x, Vec3(0.3, 0.2, 1.0)), tr, bestR, bx, e.x(), e.y(), e.z(), hole, held);
         }
@@ -236,7 +248,7 @@ TieRun tie(const KnotTyingDef& def, double duration_s = 0.0)
             std::printf("  holder jaw %.2f nearest thread in tool frame %.3f %.3f %.3f between %d\n", st.jaw, bq.x(), bq.y(), bq.z(),
                         int(betweenJaws(scene.instruments[1].tool, st.jaw, bq)));
         }
-        if (const char* dump = std::getenv("KNOT_DUMP"); dump && ctx.step % 100 == 0) {
+        if (const char* dump = std::getenv("KNOT_DUMP"); dump && ctx.step % 50 == 0) {
             static FILE* fd = std::fopen(dump, "w");
             std::fprintf(fd, "F t%.3f\n", ctx.time_s);
             for (const Vec3& p : *x) std::fprintf(fd, "P %.4f %.4f %.4f\n", p.x(), p.y(), p.z());
@@ -288,6 +300,22 @@ KnotTyingDef program(std::vector<KnotThrowDef> throws)
 {
     KnotTyingDef d;
     d.throws = std::move(throws);
+    // Exploration: KNOT_TYING_SET="slack=1.5,pull_height=0.3,..." overrides fields.
+    if (const char* set = std::getenv("KNOT_TYING_SET")) {
+        const QStringList items = QString::fromLatin1(set).split(u',', Qt::SkipEmptyParts);
+        for (const QString& item : items) {
+            const QStringList kv = item.split(u'=');
+            if (kv.size() != 2) continue;
+            const double v = kv[1].toDouble();
+            const QString k = kv[0].trimmed();
+            if (k == "slack") d.slack_mm = v;
+            else if (k == "long_grasp") d.longGrasp_mm = v;
+            else if (k == "wrap_radius") d.wrapRadius_mm = v;
+            else if (k == "pull_height") d.pullHeight_mm = v;
+            else if (k == "tighten_s") d.tighten_s = v;
+            else if (k == "settle_s") d.settle_s = v;
+        }
+    }
     return d;
 }
 
@@ -364,9 +392,14 @@ void TstKnotTying::windsTheLongEndAroundTheJaws()
 // The whole single throw: reach, take the short end at its very end, draw it
 // back through the turn, pull the long end tight, let go, rest. The closed
 // thread is a trefoil (determinant 3, view-independent) from 200 random views
-// 1.5 s after both hands let go (the 1 s settle included). Known defect: the
-// knot stays loose, its strands do not touch, so the recogniser finds no
-// throw cluster and does not call it "single" (docs/suture.md, Knot tying).
+// 1.5 s after both hands let go (the 1 s settle included). Known defect: that
+// trefoil is not a throw around the short end. The thread from the node the
+// working hand held to the short end, closed alone, is unknotted (det 1 from
+// all 200 views; so is the long end's free part alone): only together are
+// they knotted, so the knot is made with the free part behind the hand, which
+// trails the hand's circle around the jaws (follow-the-leader). Pulling the held
+// point therefore cannot tighten it, the strands never touch, and the
+// recogniser (rightly) finds no throw (docs/suture.md, Knot tying).
 void TstKnotTying::tiesASingleThrow()
 {
     KnotTyingDef d = program({{1, 1}});
@@ -389,7 +422,29 @@ void TstKnotTying::tiesASingleThrow()
         correct += k.label == "single" && k.throws == 1 && k.recognised;
     }
     QCOMPARE(knotted, 200);
-    QEXPECT_FAIL("", "the knot is tied but loose: no strand contact, so no throw is recognised (docs/suture.md, Knot tying)", Continue);
+    // Where the knot is: the thread from the node the working hand held to the
+    // short end, closed the same way. A throw tied around the short end is a
+    // trefoil there too; a knot that needs the long end's free part (which
+    // trails the hand's circle around the jaws, follow-the-leader) is not.
+    QVERIFY(r.workHeldNode > 0);
+    const std::vector<Vec3> throwPart(r.thread.begin() + r.workHeldNode, r.thread.end());
+    int throwKnotted = 0;
+    for (int v = 0; v < 200; ++v) {
+        const Vec3 dir = Vec3(g(rng), g(rng), g(rng)).normalized();
+        throwKnotted += knotDeterminant(throwPart, dir) == 3;
+    }
+    const std::vector<Vec3> freePart(r.thread.begin(), r.thread.begin() + r.workHeldNode + 1);
+    int freeKnotted = 0;
+    for (int v = 0; v < 200; ++v) {
+        const Vec3 dir = Vec3(g(rng), g(rng), g(rng)).normalized();
+        freeKnotted += knotDeterminant(freePart, dir) == 3;
+    }
+    if (verbose())
+        std::printf("held node %d: throw part knotted from %d of 200 views, free part from %d\n", r.workHeldNode, throwKnotted, freeKnotted);
+    QEXPECT_FAIL("", "the trefoil needs the long end's free part behind the working hand: no throw around the short end (docs/suture.md, Knot tying)",
+                 Continue);
+    QCOMPARE(throwKnotted, 200);
+    QEXPECT_FAIL("", "no throw around the short end, so no throw cluster and no 'single' (docs/suture.md, Knot tying)", Continue);
     QCOMPARE(correct, 200);
 }
 
