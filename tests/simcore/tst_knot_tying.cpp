@@ -232,7 +232,13 @@ TieRun tie(const KnotTyingDef& def, double duration_s = 0.0)
             std::printf("  contact d %.3f S node %d (from end %d) long node %d at tool (%.2f %.2f %.2f) holeA %d\n", dmin, si, int(x->size()) - 1 - si, li,
                         cq.x(), cq.y(), cq.z(), holeA);
             const Vec3 e = toToolFrame(jaws, x->back());
-            const std::vector<Vec3> tied(x->begin() + held, x->end());
+            std::vector<Vec3> tied(x->begin() + held, x->end());
+            if (tied.size() > 8) {
+                const Vec3 hd = (tied[0] - tied[3]).normalized(), ed = (tied.back() - tied[tied.size() - 4]).normalized();
+                const Vec3 h0 = tied.front(), e0 = tied.back();
+                tied.insert(tied.begin(), h0 + 50.0 * hd);
+                tied.push_back(e0 + 50.0 * ed);
+            }
             std::printf("  held..end det %lld\n", knotDeterminant(tied, Vec3(0.3, 0.2, 1.0)));
             std::printf("  ring t=%.3f det %lld turns %.2f nearest r %.2f at x %.2f; end at (%.2f %.2f %.2f); hole %d held %d\n", ctx.time_s,
                         knotDeterminant(*x, Vec3(0.3, 0.2, 1.0)), tr, bestR, bx, e.x(), e.y(), e.z(), hole, held);
@@ -248,7 +254,7 @@ TieRun tie(const KnotTyingDef& def, double duration_s = 0.0)
             std::printf("  holder jaw %.2f nearest thread in tool frame %.3f %.3f %.3f between %d\n", st.jaw, bq.x(), bq.y(), bq.z(),
                         int(betweenJaws(scene.instruments[1].tool, st.jaw, bq)));
         }
-        if (const char* dump = std::getenv("KNOT_DUMP"); dump && ctx.step % 50 == 0) {
+        if (const char* dump = std::getenv("KNOT_DUMP"); dump && ctx.step % (std::getenv("KNOT_DUMP_EVERY") ? std::atoi(std::getenv("KNOT_DUMP_EVERY")) : 50) == 0) {
             static FILE* fd = std::fopen(dump, "w");
             std::fprintf(fd, "F t%.3f\n", ctx.time_s);
             for (const Vec3& p : *x) std::fprintf(fd, "P %.4f %.4f %.4f\n", p.x(), p.y(), p.z());
@@ -394,10 +400,13 @@ void TstKnotTying::windsTheLongEndAroundTheJaws()
 // thread is a trefoil (determinant 3, view-independent) from 200 random views
 // 1.5 s after both hands let go (the 1 s settle included). Known defect: that
 // trefoil is not a throw around the short end. The thread from the node the
-// working hand held to the short end, closed alone, is unknotted (det 1 from
+// working hand held to the short end, closed alone (each end continued 50 mm
+// straight on), is unknotted (det 1 from
 // all 200 views; so is the long end's free part alone): only together are
 // they knotted, so the knot is made with the free part behind the hand, which
-// trails the hand's circle around the jaws (follow-the-leader). Pulling the held
+// trails the hand's circle around the jaws (follow-the-leader): the winding
+// lays the strand from the hole only 3/4 of a turn over the jaws, never across
+// itself, so there is no loop to draw the short end through. Pulling the held
 // point therefore cannot tighten it, the strands never touch, and the
 // recogniser (rightly) finds no throw (docs/suture.md, Knot tying).
 void TstKnotTying::tiesASingleThrow()
@@ -427,7 +436,17 @@ void TstKnotTying::tiesASingleThrow()
     // trefoil there too; a knot that needs the long end's free part (which
     // trails the hand's circle around the jaws, follow-the-leader) is not.
     QVERIFY(r.workHeldNode > 0);
-    const std::vector<Vec3> throwPart(r.thread.begin() + r.workHeldNode, r.thread.end());
+    // The free part is replaced by a straight run of 50 mm on from the held
+    // node (the way the held strand left the hand), and the short end is
+    // continued 50 mm along its last edge, so the closure far outside does not
+    // depend on where the end and the free part happen to lie.
+    std::vector<Vec3> throwPart(r.thread.begin() + r.workHeldNode, r.thread.end());
+    {
+        const Vec3 h = throwPart.front(), hd = (throwPart[0] - throwPart[3]).normalized();
+        const Vec3 e = throwPart.back(), ed = (throwPart[throwPart.size() - 1] - throwPart[throwPart.size() - 4]).normalized();
+        throwPart.insert(throwPart.begin(), h + 50.0 * hd);
+        throwPart.push_back(e + 50.0 * ed);
+    }
     int throwKnotted = 0;
     for (int v = 0; v < 200; ++v) {
         const Vec3 dir = Vec3(g(rng), g(rng), g(rng)).normalized();
