@@ -317,6 +317,8 @@ KnotTyingDef program(std::vector<KnotThrowDef> throws)
             if (k == "slack") d.slack_mm = v;
             else if (k == "long_grasp") d.longGrasp_mm = v;
             else if (k == "wrap_radius") d.wrapRadius_mm = v;
+            else if (k == "wrap_offset") d.wrapOffset_mm = v;
+            else if (k == "pitch") d.pitch_deg = v;
             else if (k == "pull_height") d.pullHeight_mm = v;
             else if (k == "tighten_s") d.tighten_s = v;
             else if (k == "settle_s") d.settle_s = v;
