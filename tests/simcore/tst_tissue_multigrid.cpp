@@ -90,6 +90,30 @@ int pcg(const Eigen::SparseMatrix<double>& a, const Eigen::VectorXd& b, const Pr
     return maxIterations + 1;
 }
 
+// Two fixed vectors, zero on the held dofs, and the preconditioner applied to them.
+struct Probe {
+    Eigen::VectorXd u, v, mu, mv;
+};
+
+// PCG needs M symmetric and positive on the free dofs and zero on the held ones.
+void checkSymmetricPositive(const GridMultigrid& mg, const Problem& p, Probe& q)
+{
+    q.u.resize(p.b.size());
+    q.v.resize(p.b.size());
+    for (int i = 0; i < q.u.size(); ++i) {
+        q.u[i] = std::cos(0.37 * i) * (p.active[i / 3] ? 1.0 : 0.0);
+        q.v[i] = std::sin(0.011 * i + 0.2) * (p.active[i / 3] ? 1.0 : 0.0);
+    }
+    mg.apply(q.u, q.mu);
+    mg.apply(q.v, q.mv);
+    const double uv = q.u.dot(q.mv), vu = q.v.dot(q.mu);
+    qInfo("u.Mv %.15e, v.Mu %.15e", uv, vu);
+    QVERIFY(std::abs(uv - vu) <= 1e-10 * std::sqrt(q.u.dot(q.mu) * q.v.dot(q.mv)));
+    QVERIFY(q.u.dot(q.mu) > 0.0 && q.v.dot(q.mv) > 0.0);
+    for (int a = 0; a < p.dofCount; ++a)
+        if (!p.active[a]) QCOMPARE(q.mu.segment<3>(3 * a).norm(), 0.0);
+}
+
 }  // namespace
 
 class TstTissueMultigrid : public QObject {
@@ -120,23 +144,13 @@ void TstTissueMultigrid::symmetricPositiveDefinite()
     const Problem p = makeProblem();
     GridMultigrid mg(p.vessel.mesh.grid, p.dof, p.dofCount);
     mg.setOperator(p.k0, p.active);
-    Eigen::VectorXd u(p.b.size()), v(p.b.size()), mu, mv;
-    for (int i = 0; i < u.size(); ++i) {
-        u[i] = std::cos(0.37 * i) * (p.active[i / 3] ? 1.0 : 0.0);
-        v[i] = std::sin(0.011 * i + 0.2) * (p.active[i / 3] ? 1.0 : 0.0);
-    }
-    mg.apply(u, mu);
-    mg.apply(v, mv);
-    const double uv = u.dot(mv), vu = v.dot(mu);
-    qInfo("u.Mv %.15e, v.Mu %.15e", uv, vu);
-    QVERIFY(std::abs(uv - vu) <= 1e-10 * std::sqrt(u.dot(mu) * v.dot(mv)));
-    QVERIFY(u.dot(mu) > 0.0 && v.dot(mv) > 0.0);
+    Probe q;
+    checkSymmetricPositive(mg, p, q);
+    if (QTest::currentTestFailed()) return;
     // Linear: M(2u + v) = 2 Mu + Mv.
     Eigen::VectorXd w;
-    mg.apply(2.0 * u + v, w);
-    QVERIFY((w - 2.0 * mu - mv).norm() <= 1e-12 * w.norm());
-    for (int a = 0; a < p.dofCount; ++a)
-        if (!p.active[a]) QCOMPARE(mu.segment<3>(3 * a).norm(), 0.0);
+    mg.apply(2.0 * q.u + q.v, w);
+    QVERIFY((w - 2.0 * q.mu - q.mv).norm() <= 1e-12 * w.norm());
 }
 
 void TstTissueMultigrid::fewerIterationsSameSolution()
@@ -285,17 +299,9 @@ void TstTissueMultigrid::fineActiveKeepsHierarchy()
     mg.setFineActive(p.active);
     mg.setFineBlocks(blocks);
 
-    Eigen::VectorXd u(p.b.size()), v(p.b.size()), mu, mv;
-    for (int i = 0; i < u.size(); ++i) {
-        u[i] = std::cos(0.37 * i) * (p.active[i / 3] ? 1.0 : 0.0);
-        v[i] = std::sin(0.011 * i + 0.2) * (p.active[i / 3] ? 1.0 : 0.0);
-    }
-    mg.apply(u, mu);
-    mg.apply(v, mv);
-    QVERIFY(std::abs(u.dot(mv) - v.dot(mu)) <= 1e-10 * std::sqrt(u.dot(mu) * v.dot(mv)));
-    QVERIFY(u.dot(mu) > 0.0 && v.dot(mv) > 0.0);
-    for (int a = 0; a < p.dofCount; ++a)
-        if (!p.active[a]) QCOMPARE(mu.segment<3>(3 * a).norm(), 0.0);
+    Probe q;
+    checkSymmetricPositive(mg, p, q);
+    if (QTest::currentTestFailed()) return;
 
     const Eigen::SparseMatrix<double> a = masked(p);
     Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt(a);
