@@ -80,6 +80,16 @@ struct TieRun {
 
 // Turns of the thread (from node `from` to node `to`) about the line through
 // `point` along `axis`: the unwrapped angle swept in the plane across the axis.
+// The thread node nearest p (the first of equally near ones).
+int nearestNode(const std::vector<Vec3>& x, const Vec3& p)
+{
+    int best = 0;
+    double d = 1e9;
+    for (int i = 0; i < int(x.size()); ++i)
+        if ((x[i] - p).norm() < d) d = (x[i] - p).norm(), best = i;
+    return best;
+}
+
 double turnsAbout(const std::vector<Vec3>& x, int from, int to, const Vec3& point, const Vec3& axis)
 {
     const Vec3 a = axis.normalized(), e1 = a.unitOrthogonal(), e2 = a.cross(e1);
@@ -166,13 +176,8 @@ TieRun tie(const KnotTyingDef& def, double duration_s = 0.0)
             // From the long end's hole to the node the working hand holds.
             const Pose& jaws = ctx.instruments[static_cast<int>(def.wrapHand)].pose;
             const Pose& hand = ctx.instruments[1 - static_cast<int>(def.wrapHand)].pose;
-            int hole = 0, held = 0;
-            double dh = 1e9, dg = 1e9;
-            const Vec3 holeAt = scene.suture->prePierced.back().point_mm;
-            for (int i = 0; i < int(x->size()); ++i) {
-                if (((*x)[i] - holeAt).norm() < dh) dh = ((*x)[i] - holeAt).norm(), hole = i;
-                if (((*x)[i] - hand.position_mm).norm() < dg) dg = ((*x)[i] - hand.position_mm).norm(), held = i;
-            }
+            const int hole = nearestNode(*x, scene.suture->prePierced.back().point_mm);
+            const int held = nearestNode(*x, hand.position_mm);
             r.turns = turnsAbout(*x, hole, held, jaws.position_mm, jaws.orientation * Vec3::UnitX());
             if (verbose()) std::printf("wound: turns %.3f (hole node %d, held node %d)\n", r.turns, hole, held);
         }
@@ -190,10 +195,7 @@ TieRun tie(const KnotTyingDef& def, double duration_s = 0.0)
         // the throw is what lies between it and the short end; the thread
         // beyond it (the long end's free part and the needle) is no part of it.
         if (ctx.time_s < lastRelease - def.jaw_s) {
-            const Vec3 hand = ctx.instruments[1 - static_cast<int>(def.wrapHand)].pose.position_mm;
-            double best = 1e9;
-            for (int i = 0; i < int(x->size()); ++i)
-                if (((*x)[i] - hand).norm() < best) best = ((*x)[i] - hand).norm(), r.workHeldNode = i;
+            r.workHeldNode = nearestNode(*x, ctx.instruments[1 - static_cast<int>(def.wrapHand)].pose.position_mm);
         }
         if (ctx.time_s > lastRelease + 0.05 && ctx.step % 20 == 0) {
             monitor.update(recogniseKnot(*x, Vec3(0.3, 0.2, 1.0)));
@@ -204,13 +206,8 @@ TieRun tie(const KnotTyingDef& def, double duration_s = 0.0)
         if (std::getenv("KNOT_RING") && ctx.step % 20 == 0) {
             const Pose& jaws = ctx.instruments[static_cast<int>(def.wrapHand)].pose;
             const Pose& hand = ctx.instruments[1 - static_cast<int>(def.wrapHand)].pose;
-            int hole = 0, held = 0;
-            double dh = 1e9, dg = 1e9;
-            const Vec3 holeAt = scene.suture->prePierced.back().point_mm;
-            for (int i = 0; i < int(x->size()); ++i) {
-                if (((*x)[i] - holeAt).norm() < dh) dh = ((*x)[i] - holeAt).norm(), hole = i;
-                if (((*x)[i] - hand.position_mm).norm() < dg) dg = ((*x)[i] - hand.position_mm).norm(), held = i;
-            }
+            const int hole = nearestNode(*x, scene.suture->prePierced.back().point_mm);
+            const int held = nearestNode(*x, hand.position_mm);
             const double tr = turnsAbout(*x, hole, held, jaws.position_mm, jaws.orientation * Vec3::UnitX());
             // Where along the jaws the ring is: tool-frame x of the long strand's points nearest the axis.
             double bestR = 1e9, bx = 0;

@@ -109,6 +109,16 @@ Pose inverse(const Pose& p)
 }
 Pose asPose(const NeedlePose& n) { return Pose{n.position, n.orientation}; }
 
+// The rotation whose x and y axes are the given orthonormal vectors (z = x × y).
+Quat fromAxes(const Vec3& x, const Vec3& y)
+{
+    Eigen::Matrix3d m;
+    m.col(0) = x;
+    m.col(1) = y;
+    m.col(2) = x.cross(y);
+    return Quat(m);
+}
+
 // The needle as a pose of its arc centre; helpers from its tip.
 struct Needle {
     double R = 1.0;
@@ -129,11 +139,7 @@ struct Needle {
         const Vec3 ey = -heading.normalized();
         const Vec3 toCentre = (bend - heading.normalized() * heading.normalized().dot(bend)).normalized();
         const Vec3 ex = -toCentre;
-        Eigen::Matrix3d m;
-        m.col(0) = ex;
-        m.col(1) = ey;
-        m.col(2) = ex.cross(ey);
-        return fromTip(tipPos, Quat(m).normalized());
+        return fromTip(tipPos, fromAxes(ex, ey).normalized());
     }
 };
 
@@ -547,11 +553,7 @@ void StitchAutopilot::startPhase(double t, const Simulation& sim)
         auto score = [&](const Vec3& shaft) { return 2.0 * shaft.z() + shaft.dot(side); };
         const Vec3 x = score(-zN) >= score(zN) ? zN : Vec3(-zN);
         // Jaws closing across the needle: the wire runs across their width.
-        Eigen::Matrix3d m;
-        m.col(0) = x;
-        m.col(1) = toTip;
-        m.col(2) = x.cross(toTip);
-        const Quat q(m);
+        const Quat q = fromAxes(x, toTip);
         const Pose grasp{g + def_.catchReach_mm * x, q};
         const Pose pre{grasp.position_mm - 1.5 * x, q};
         const Pose high{pre.position_mm + def_.clearance_mm * wB, q};
@@ -626,11 +628,7 @@ void StitchAutopilot::startPhase(double t, const Simulation& sim)
         const Vec3 along = (x[k + 1] - x[k - 1]).normalized();  // away from the needle
         Vec3 down = -Vec3::UnitZ() - along * along.dot(-Vec3::UnitZ());
         down = down.norm() > 0.3 ? Vec3(down.normalized()) : Vec3(along.unitOrthogonal());
-        Eigen::Matrix3d m;
-        m.col(0) = down;
-        m.col(1) = along;
-        m.col(2) = down.cross(along);
-        const Quat q(m);
+        const Quat q = fromAxes(down, along);
         const Pose grasp{g + def_.breakReach_mm * down, q};
         const Pose pre{grasp.position_mm - def_.clearance_mm * down, q};
         const Pose from = plan.last(drv).pose;
