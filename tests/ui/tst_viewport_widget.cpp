@@ -1,6 +1,7 @@
 // Pixels read back from the Qt3D render of a vessel: the vessel is drawn where its
 // nodes project, in its colour; a pull moves it; instruments are drawn from their
-// rigid parts and cast shadows onto the background.
+// rigid parts and cast shadows onto the background (planar) and onto the vessels
+// (shadow map).
 #include "viewport_fixture.h"
 
 #include <ui/viewport/vessel_lod.h>
@@ -13,6 +14,7 @@ private slots:
     void vesselPixelsHaveVesselColour();
     void pullChangesImage();
     void instrumentsAndTheirShadows();
+    void instrumentShadowOnVessel();
     void cutEndShowsWallThickness();
     void threadDrawnWhereItLies();
     void vesselShadowClosedAtBothEnds();
@@ -143,6 +145,71 @@ void TstViewportWidget::instrumentsAndTheirShadows()
     QVERIFY2(hueDistance(lit, ui::ViewportWidget::backgroundColour()) < 12, qPrintable(lit.name()));
     QVERIFY2(inShadow.lightness() < 0.8 * lit.lightness(),
              qPrintable(QStringLiteral("shadow %1, lit %2").arg(inShadow.name(), lit.name())));
+}
+
+void TstViewportWidget::instrumentShadowOnVessel()
+{
+    // One forceps with its shaft level, across the vessel (local +z to world +y), 6 mm
+    // above the top of the vessel's middle ring and moved against the lamp so that
+    // the shaft's shadow falls on that top node: the eye, looking down, sees the
+    // shaft 1.8 mm to -x of the node and the node itself in the shaft's shadow.
+    test::VesselScene f;
+    const int mid = f.built.layout.rings / 2;
+    const simcore::Vec3 top = f.built.mesh.restPositions[f.topNode(mid)];
+    const QVector3D l = ui::ViewportWidget::towardsLight();
+    const simcore::Vec3 towards(l.x(), l.y(), l.z());
+    const double height_mm = 6.0;
+    const simcore::Vec3 onShaft = top + (height_mm / towards.z()) * towards;
+    std::vector<simcore::RenderInstrument> instruments = simcore::defaultInstruments();
+    simcore::RenderInstrument forceps = instruments.front();
+    const double half = -0.25 * M_PI;  // -90 degrees about x
+    forceps.pose.orientation_wxyz = {std::cos(half), std::sin(half), 0.0, 0.0};
+    const simcore::Quat rot(forceps.pose.orientation_wxyz[0], forceps.pose.orientation_wxyz[1], 0.0, 0.0);
+    const simcore::Vec3 tip = onShaft - rot * simcore::Vec3(0, 0, 10.0);  // 10 mm up the shaft (r 0.35 mm)
+    forceps.pose.position_mm = {tip.x(), tip.y(), tip.z()};
+    f.snap.instruments = {forceps};
+
+    // A second top node 2.5..5 mm to +x: far from the shaft, its shadow and the jaws'.
+    int other = -1;
+    for (int ring = 0; ring < f.built.layout.rings && other < 0; ++ring) {
+        const double dx = f.built.mesh.restPositions[f.topNode(ring)].x() - top.x();
+        if (dx > 2.5 && dx < 5.0) other = f.topNode(ring);
+    }
+    QVERIFY2(other >= 0, "no ring 2.5..5 mm to +x of the middle one");
+    const simcore::Vec3 outside = f.built.mesh.restPositions[other];
+
+    ui::ViewportWidget w;
+    QVERIFY(showViewport(w, {800, 600}));
+    w.showSnapshot(f.snap);  // the first content fixes the light's field (vessels and tips)
+    ui::MicroscopeView v = w.view();
+    v.magnification = 10;
+    v.focus_mm = QVector3D(float(top.x()), float(top.y()), float(top.z()));
+    w.setView(v);
+    const QImage shadowed = captureFrame(w);
+    QVERIFY2(!shadowed.isNull(), "no frame captured");
+    save(shadowed, QStringLiteral("viewport_shadow_on_vessel.png"));
+
+    simcore::RenderSnapshot away = f.snap;  // the same forceps 100 mm to +x: out of the view and the light's field
+    away.id = f.snap.id + 1;
+    away.instruments.front().pose.position_mm[0] += 100.0;
+    w.showSnapshot(away);
+    const QImage lit = captureFrame(w);
+    save(lit, QStringLiteral("viewport_shadow_away.png"));
+
+    const QPoint p = w.projectToPixel(top).toPoint(), q = w.projectToPixel(outside).toPoint();
+    QVERIFY(shadowed.rect().contains(p) && shadowed.rect().contains(q));
+    const QColor inShadow = shadowed.pixelColor(p), sameLit = lit.pixelColor(p);
+    QVERIFY2(looksLikeVessel(sameLit), qPrintable(sameLit.name()));
+    QVERIFY2(looksLikeVessel(inShadow), qPrintable(inShadow.name()));  // darker, not covered by the shaft
+    // Facing up, the top gets 0.55 kd of lamp light of its 0.18 + 0.55 + 0.35 (about
+    // half); in the shadow 0.3 of that share is left: about two thirds of the lightness.
+    QVERIFY2(inShadow.lightness() < 0.85 * sameLit.lightness(),
+             qPrintable(QStringLiteral("shadow %1, lit %2").arg(inShadow.name(), sameLit.name())));
+    // Outside the shadow the vessel is the same colour, to the rasteriser's last bit.
+    const QColor a = shadowed.pixelColor(q), b = lit.pixelColor(q);
+    QVERIFY2(looksLikeVessel(a), qPrintable(a.name()));
+    QVERIFY2(std::abs(a.red() - b.red()) <= 1 && std::abs(a.green() - b.green()) <= 1 && std::abs(a.blue() - b.blue()) <= 1,
+             qPrintable(QStringLiteral("outside %1 with, %2 without").arg(a.name(), b.name())));
 }
 
 void TstViewportWidget::cutEndShowsWallThickness()

@@ -52,6 +52,70 @@ out vec4 fragColor;
 void main() { fragColor = vec4(colour, 1.0); }
 )";
 
+// A receiver of the instruments' shadow map: the vertex computes the colour lit by
+// the lamp and the colour with the lamp's share at shadowLamp, the fragment only
+// picks between them by one comparison fetch. The receivers are not in the map, so
+// there is no self-shadowing acne to bias against; the small bias only keeps a
+// caster touching the tissue from shadowing the very contact texel.
+const char* const kReceiverVertex = R"(#version 330 core
+in vec3 vertexPosition;
+in vec3 vertexNormal;
+uniform mat4 modelMatrix;
+uniform mat3 modelNormalMatrix;
+uniform mat4 modelViewProjection;
+uniform mat4 lightViewProjection;
+uniform vec3 eyePosition;
+uniform vec3 lightDirection;
+uniform vec3 kd;
+uniform float lampVisibility;
+uniform float shadowLamp;
+out vec3 litColour;
+out vec3 shadowedColour;
+out vec3 shadowCoord;
+vec3 shade(vec3 n, vec3 v, float lamp)
+{
+    float coaxial = max(dot(n, v), 0.0);
+    float diffuse = max(dot(n, lightDirection), 0.0) * lamp;
+    float specular = pow(max(dot(n, normalize(lightDirection + v)), 0.0), 40.0) * 0.12 * lamp;
+    return clamp(kd * (0.18 + 0.55 * diffuse + 0.35 * coaxial) + vec3(specular), 0.0, 1.0);
+}
+void main()
+{
+    vec4 world = modelMatrix * vec4(vertexPosition, 1.0);
+    vec3 n = normalize(modelNormalMatrix * vertexNormal);
+    vec3 v = normalize(eyePosition - world.xyz);
+    litColour = shade(n, v, lampVisibility);
+    shadowedColour = shade(n, v, lampVisibility * shadowLamp);
+    vec4 l = lightViewProjection * world;  // orthographic: w = 1
+    shadowCoord = 0.5 * l.xyz / l.w + 0.5;
+    gl_Position = modelViewProjection * vec4(vertexPosition, 1.0);
+}
+)";
+
+const char* const kReceiverFragment = R"(#version 330 core
+in vec3 litColour;
+in vec3 shadowedColour;
+in vec3 shadowCoord;
+uniform sampler2DShadow shadowMap;
+out vec4 fragColor;
+void main()
+{
+    float lit = texture(shadowMap, vec3(shadowCoord.xy, shadowCoord.z - 0.0005));
+    fragColor = vec4(mix(shadowedColour, litColour, lit), 1.0);
+}
+)";
+
+// Depth only, from the light camera (its modelViewProjection).
+const char* const kCasterVertex = R"(#version 330 core
+in vec3 vertexPosition;
+uniform mat4 modelViewProjection;
+void main() { gl_Position = modelViewProjection * vec4(vertexPosition, 1.0); }
+)";
+
+const char* const kCasterFragment = R"(#version 330 core
+void main() {}
+)";
+
 // Flattens the object along the light onto z = shadowPlaneZ.
 const char* const kPlanarShadowVertex = R"(#version 330 core
 in vec3 vertexPosition;
@@ -102,7 +166,8 @@ QVector3D rgb(const QColor& c) { return {float(c.redF()), float(c.greenF()), flo
 
 }  // namespace
 
-SceneEffect::SceneEffect(Shadow shadow, Qt3DCore::QNode* parent, bool shaded) : Qt3DRender::QEffect(parent)
+SceneEffect::SceneEffect(Shadow shadow, Qt3DCore::QNode* parent, bool shaded, const MapRole& map)
+    : Qt3DRender::QEffect(parent)
 {
     auto* technique = new Qt3DRender::QTechnique(this);
     technique->graphicsApiFilter()->setApi(Qt3DRender::QGraphicsApiFilter::OpenGL);
@@ -115,8 +180,8 @@ SceneEffect::SceneEffect(Shadow shadow, Qt3DCore::QNode* parent, bool shaded) : 
     technique->addFilterKey(forward);
 
     auto* shading = new Qt3DRender::QShaderProgram(this);
-    shading->setVertexShaderCode(kShadingVertex);
-    shading->setFragmentShaderCode(kShadingFragment);
+    shading->setVertexShaderCode(map.receivedFrom ? kReceiverVertex : kShadingVertex);
+    shading->setFragmentShaderCode(map.receivedFrom ? kReceiverFragment : kShadingFragment);
     auto* planar = new Qt3DRender::QShaderProgram(this);
     planar->setVertexShaderCode(kPlanarShadowVertex);
     planar->setFragmentShaderCode(kPlanarShadowFragment);
@@ -154,6 +219,13 @@ SceneEffect::SceneEffect(Shadow shadow, Qt3DCore::QNode* parent, bool shaded) : 
             technique->addRenderPass(pass);
         }
     }
+    if (map.caster) {
+        auto* caster = new Qt3DRender::QShaderProgram(this);
+        caster->setVertexShaderCode(kCasterVertex);
+        caster->setFragmentShaderCode(kCasterFragment);
+        // Both windings: an instrument's thin jaw seen edge-on from the lamp still counts.
+        technique->addRenderPass(makePass(QString::fromLatin1(kCasterPass), caster, technique));
+    }
     addTechnique(technique);
 
     lightDir_ = new Qt3DRender::QParameter(QStringLiteral("lightDirection"), QVector3D(0, 0, 1), this);
@@ -162,6 +234,17 @@ SceneEffect::SceneEffect(Shadow shadow, Qt3DCore::QNode* parent, bool shaded) : 
     addParameter(lightDir_);
     addParameter(shadowZ_);
     addParameter(shadowColour_);
+    if (map.receivedFrom) {
+        lightViewProjection_ = new Qt3DRender::QParameter(QStringLiteral("lightViewProjection"), QMatrix4x4(), this);
+        addParameter(lightViewProjection_);
+        addParameter(new Qt3DRender::QParameter(QStringLiteral("shadowMap"), map.receivedFrom, this));
+        addParameter(new Qt3DRender::QParameter(QStringLiteral("shadowLamp"), kShadowLamp, this));
+    }
+}
+
+void SceneEffect::setLightViewProjection(const QMatrix4x4& m)
+{
+    if (lightViewProjection_) lightViewProjection_->setValue(m);
 }
 
 void SceneEffect::setLight(const QVector3D& towardsLight) { lightDir_->setValue(towardsLight.normalized()); }

@@ -6,7 +6,11 @@
 //   light, a small specular) and the fragment shader only writes the interpolated
 //   colour; faces turned away from the eye are culled (all meshes are wound
 //   counter-clockwise seen from outside their material);
-// - shadows are planar: every object is drawn a second time flattened along the
+// - the instruments' shadows on the vessels come from a shadow map: the instruments
+//   (only they) are drawn depth-only from an orthographic light camera (pass
+//   kCasterPass) into a depth texture, and the vessels' shading compares against it,
+//   dropping the lamp's share to kShadowLamp where it is covered;
+// - the shadows on the mat are planar: every object is drawn a second time flattened along the
 //   light onto the mat's plane, in the mat's shadowed colour. No shadow map, no
 //   extra render pass per frame; the mat itself is the clear colour (a flat,
 //   uniformly lit plane seen by a near-orthographic microscope has one colour).
@@ -19,14 +23,24 @@
 #include <Qt3DRender/QEffect>
 
 #include <QColor>
+#include <QMatrix4x4>
 #include <QVector3D>
 
 namespace Qt3DRender {
+class QAbstractTexture;
 class QMaterial;
 class QParameter;
 }  // namespace Qt3DRender
 
 namespace ui::viewport {
+
+// An effect's part in the shadow map: casters are drawn into it (pass
+// SceneEffect::kCasterPass); receivers (receivedFrom: the map's depth texture, compare
+// mode on) are darkened where it covers them. Neither by default.
+struct ShadowMapRole {
+    bool caster = false;
+    Qt3DRender::QAbstractTexture* receivedFrom = nullptr;
+};
 
 class SceneEffect : public Qt3DRender::QEffect {
 public:
@@ -36,8 +50,12 @@ public:
     // closed surfaces draw only one winding of it. A vessel's outer wall is closed
     // for this purpose by shadow-only caps over its open ends (shadow_cap.h).
     enum class Shadow { None, OpenSurface, ClosedSurface };
+    using MapRole = ShadowMapRole;
+    static constexpr const char* kCasterPass = "caster";
     // shaded false: the effect draws only the planar shadow (the caps).
-    SceneEffect(Shadow shadow, Qt3DCore::QNode* parent, bool shaded = true);
+    SceneEffect(Shadow shadow, Qt3DCore::QNode* parent, bool shaded = true, const MapRole& map = {});
+    // World to the light camera's clip space (receivers only; the map's camera).
+    void setLightViewProjection(const QMatrix4x4& m);
 
     // Unit vector towards the lamp.
     void setLight(const QVector3D& towardsLight);
@@ -60,6 +78,7 @@ private:
     Qt3DRender::QParameter* lightDir_;
     Qt3DRender::QParameter* shadowZ_;
     Qt3DRender::QParameter* shadowColour_;
+    Qt3DRender::QParameter* lightViewProjection_ = nullptr;
 };
 
 }  // namespace ui::viewport

@@ -8,8 +8,14 @@
 #include <Qt3DRender/QRenderCapture>
 #include <Qt3DRender/QRenderPassFilter>
 #include <Qt3DRender/QRenderSurfaceSelector>
+#include <Qt3DRender/QRenderTarget>
+#include <Qt3DRender/QRenderTargetOutput>
+#include <Qt3DRender/QRenderTargetSelector>
 #include <Qt3DRender/QTechniqueFilter>
+#include <Qt3DRender/QTexture>
 #include <Qt3DRender/QViewport>
+
+#include "scene_effect.h"
 
 namespace ui::viewport {
 
@@ -50,7 +56,8 @@ void eyeBranch(Qt3DRender::QFrameGraphNode* parent, const QRectF& rect, Qt3DRend
 
 }  // namespace
 
-StereoFrameGraph::StereoFrameGraph(QObject* surface, const EyeCameras& cameras, const QColor& clearColour)
+StereoFrameGraph::StereoFrameGraph(QObject* surface, const EyeCameras& cameras, const QColor& clearColour,
+                                   Qt3DCore::QNode* sceneRoot)
     : cameras_(cameras)
 {
     auto* surfaceSel = new Qt3DRender::QRenderSurfaceSelector();
@@ -62,6 +69,34 @@ StereoFrameGraph::StereoFrameGraph(QObject* surface, const EyeCameras& cameras, 
     forward->setName(QStringLiteral("renderingStyle"));
     forward->setValue(QStringLiteral("forward"));
     techniques->addMatch(forward);
+
+    // 0. The shadow map: the casters' depth from the light, into a comparison texture
+    // (a fetch returns the lit share, bilinear between four texel comparisons).
+    auto* map = new Qt3DRender::QTexture2D(sceneRoot);
+    map->setSize(kShadowMapSize, kShadowMapSize);
+    map->setFormat(Qt3DRender::QAbstractTexture::D24);
+    map->setGenerateMipMaps(false);
+    map->setMagnificationFilter(Qt3DRender::QAbstractTexture::Linear);
+    map->setMinificationFilter(Qt3DRender::QAbstractTexture::Linear);
+    map->wrapMode()->setX(Qt3DRender::QTextureWrapMode::ClampToEdge);
+    map->wrapMode()->setY(Qt3DRender::QTextureWrapMode::ClampToEdge);
+    map->setComparisonFunction(Qt3DRender::QAbstractTexture::CompareLessEqual);
+    map->setComparisonMode(Qt3DRender::QAbstractTexture::CompareRefToTexture);
+    shadowMap_ = map;
+    auto* target = new Qt3DRender::QRenderTarget(sceneRoot);
+    auto* depthOut = new Qt3DRender::QRenderTargetOutput(target);
+    depthOut->setAttachmentPoint(Qt3DRender::QRenderTargetOutput::Depth);
+    depthOut->setTexture(map);
+    target->addOutput(depthOut);
+    auto* mapSel = new Qt3DRender::QRenderTargetSelector(techniques);
+    mapSel->setTarget(target);
+    auto* mapVp = new Qt3DRender::QViewport(mapSel);
+    mapVp->setNormalizedRect(QRectF(0, 0, 1, 1));
+    auto* mapClear = new Qt3DRender::QClearBuffers(mapVp);
+    mapClear->setBuffers(Qt3DRender::QClearBuffers::DepthBuffer);
+    auto* lightSel = new Qt3DRender::QCameraSelector(mapClear);
+    lightSel->setCamera(cameras.light);
+    passFilter(QString::fromLatin1(SceneEffect::kCasterPass), lightSel);
 
     // 1. One clear of the window for all eyes.
     auto* clearVp = new Qt3DRender::QViewport(techniques);

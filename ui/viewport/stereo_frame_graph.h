@@ -1,16 +1,22 @@
 #pragma once
 // The frame graph: one clear (its colour is the mat's: see scene_effect.h), the eye
 // branches of the current stereo mode, and a last empty branch that carries the
-// render capture (so a capture sees the whole frame, not the first eye). No shadow
-// map pass: shadows are planar and drawn by the eyes' own passes. Switching the mode
-// replaces only the eye branches; everything else is built once.
+// render capture (so a capture sees the whole frame, not the first eye). Before them
+// the shadow map: the casters' pass (SceneEffect::kCasterPass, the instruments) drawn
+// depth-only from the light camera into a kShadowMapSize² depth texture. The planar
+// shadows on the mat are drawn by the eyes' own passes. Switching the mode replaces
+// only the eye branches; everything else is built once.
 #include "stereo_mode.h"
 
 #include <Qt3DRender/QFrameGraphNode>
 
 #include <QColor>
 
+namespace Qt3DCore {
+class QNode;
+}
 namespace Qt3DRender {
+class QAbstractTexture;
 class QCamera;
 class QClearBuffers;
 class QRenderCapture;
@@ -23,14 +29,21 @@ struct EyeCameras {
     Qt3DRender::QCamera* centre = nullptr;
     Qt3DRender::QCamera* left = nullptr;
     Qt3DRender::QCamera* right = nullptr;
+    Qt3DRender::QCamera* light = nullptr;  // orthographic, along the lamp: the shadow map's
 };
 
 class StereoFrameGraph {
 public:
-    StereoFrameGraph(QObject* surface, const EyeCameras& cameras, const QColor& clearColour);
+    // texels per side of the shadow map: 1024 over the light's field of ~30 mm is
+    // 0.03 mm, finer than a pixel at x10 (800 px over 20 mm)
+    static constexpr int kShadowMapSize = 1024;
+    // sceneRoot owns the shadow map's texture and render target.
+    StereoFrameGraph(QObject* surface, const EyeCameras& cameras, const QColor& clearColour, Qt3DCore::QNode* sceneRoot);
 
     Qt3DRender::QFrameGraphNode* root() const { return root_; }
     Qt3DRender::QRenderCapture* capture() const { return capture_; }
+    // The casters' depth from the light camera (D24, compare mode LessEqual).
+    Qt3DRender::QAbstractTexture* shadowMap() const { return shadowMap_; }
     void setClearColour(const QColor& c);
 
     // Rebuilds the eye branches. QuadBuffer draws the centre eye: Qt3D 6.4 cannot
@@ -44,6 +57,7 @@ private:
     Qt3DRender::QFrameGraphNode* eyesSlot_;        // where eyes_ hangs (keeps branch order)
     Qt3DRender::QRenderCapture* capture_;
     Qt3DRender::QClearBuffers* clear_;
+    Qt3DRender::QAbstractTexture* shadowMap_;
     EyeCameras cameras_;
     StereoMode mode_ = StereoMode::Mono;
 };

@@ -52,6 +52,7 @@ constexpr int kThreadMaxSpan = 16;
 constexpr int kNeedleSegments = 24;
 constexpr float kBackgroundDepth_mm = 1.0f;  // below the lowest vessel point
 const QVector3D kTowardsLight = QVector3D(-0.3f, -0.4f, 1.f).normalized();
+constexpr float kLightDistance_mm = 200.f;  // the shadow map's camera from the field's centre
 
 QMatrix4x4 poseMatrix(const simcore::RenderPose& pose)
 {
@@ -116,9 +117,11 @@ struct ViewportWidget::Impl {
     Qt3DCore::QEntity* root = nullptr;
     viewport::EyeCameras cameras;
     std::unique_ptr<viewport::StereoFrameGraph> graph;
-    // Lighting is the same in both; they differ in the planar shadow they cast.
-    viewport::SceneEffect* effect = nullptr;       // instruments, needle, thread, outer wall: closed or thin
-    viewport::SceneEffect* innerEffect = nullptr;  // lumen, cut and clamped ends: inside the wall's shadow
+    // Lighting is the same in all; they differ in the planar shadow they cast and in
+    // their part in the shadow map (the instruments cast into it, the rest receive).
+    viewport::SceneEffect* instrumentEffect = nullptr;  // closed; the map's only casters
+    viewport::SceneEffect* effect = nullptr;            // needle, thread, outer wall: closed or thin
+    viewport::SceneEffect* innerEffect = nullptr;       // lumen, cut and clamped ends: inside the wall's shadow
     // The caps that close the outer wall's open ends for its shadow: no shading.
     viewport::SceneEffect* capEffect = nullptr;
     Qt3DRender::QMaterial* capMaterial = nullptr;
@@ -239,11 +242,14 @@ ViewportWidget::ViewportWidget(QWidget* parent) : QWidget(parent), d(std::make_u
     d->window->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::Always);
 
     d->root = new Qt3DCore::QEntity();
-    for (Qt3DRender::QCamera** cam : {&d->cameras.centre, &d->cameras.left, &d->cameras.right})
+    for (Qt3DRender::QCamera** cam : {&d->cameras.centre, &d->cameras.left, &d->cameras.right, &d->cameras.light})
         *cam = new Qt3DRender::QCamera(d->root);
-    d->graph = std::make_unique<viewport::StereoFrameGraph>(d->window, d->cameras, backgroundColour());
-    d->effect = new viewport::SceneEffect(viewport::SceneEffect::Shadow::ClosedSurface, d->root);
-    d->innerEffect = new viewport::SceneEffect(viewport::SceneEffect::Shadow::None, d->root);
+    d->graph = std::make_unique<viewport::StereoFrameGraph>(d->window, d->cameras, backgroundColour(), d->root);
+    using Role = viewport::SceneEffect::MapRole;
+    const Role receiver{false, d->graph->shadowMap()};
+    d->instrumentEffect = new viewport::SceneEffect(viewport::SceneEffect::Shadow::ClosedSurface, d->root, true, Role{true, nullptr});
+    d->effect = new viewport::SceneEffect(viewport::SceneEffect::Shadow::ClosedSurface, d->root, true, receiver);
+    d->innerEffect = new viewport::SceneEffect(viewport::SceneEffect::Shadow::None, d->root, true, receiver);
     d->capEffect = new viewport::SceneEffect(viewport::SceneEffect::Shadow::ClosedSurface, d->root, false);
     d->capMaterial = d->capEffect->createMaterial(Qt::black, 0.f, d->root);
     d->window->setActiveFrameGraph(d->graph->root());
@@ -398,7 +404,7 @@ void ViewportWidget::showSnapshot(const simcore::RenderSnapshot& snapshot)
             for (const simcore::RenderPart& p : in.parts) {
                 DrawnPart part;
                 part.def = p;
-                part.mesh = std::make_unique<SurfaceMesh>(slot->entity, d->material(c));
+                part.mesh = std::make_unique<SurfaceMesh>(slot->entity, d->material(d->instrumentEffect, c, true));
                 part.mesh->setTopology(p.indices);
                 part.mesh->setPositions(p.positions);
                 if (p.role == simcore::RenderPart::Role::Jaw) {
@@ -574,9 +580,27 @@ void ViewportWidget::updateCameras()
     d->graph->setClearColour(viewport::SceneEffect::shade(backgroundColour(), up, towardsEye, kTowardsLight, 1.f));
     const QColor shadow =
         viewport::SceneEffect::shade(backgroundColour(), up, towardsEye, kTowardsLight, viewport::SceneEffect::kShadowLamp);
-    for (viewport::SceneEffect* e : {d->effect, d->innerEffect, d->capEffect}) {
+    for (viewport::SceneEffect* e : {d->instrumentEffect, d->effect, d->innerEffect, d->capEffect}) {
         e->setLight(kTowardsLight);
         e->setShadowPlane(d->matZ, shadow);
+    }
+    // The shadow map's camera: orthographic along the lamp over the vessels' bounds
+    // (with the instruments' tips), so every receiver lies inside its field; casters
+    // up to kLightDistance_mm above the field's centre along the lamp are seen.
+    {
+        const Eigen::Vector3d c = d->bounds.isEmpty() ? Eigen::Vector3d(Eigen::Vector3d::Zero()) : Eigen::Vector3d(d->bounds.center());
+        const double half = d->bounds.isEmpty() ? 15.0 : 0.5 * d->bounds.diagonal().norm() + 2.0;
+        const QVector3D centre(float(c.x()), float(c.y()), float(c.z()));
+        const QVector3D pos = centre + kTowardsLight * kLightDistance_mm;
+        const QVector3D lightUp(0, 1, 0);
+        QMatrix4x4 view, proj;
+        view.lookAt(pos, centre, lightUp);
+        proj.ortho(-float(half), float(half), -float(half), float(half), 1.f, kLightDistance_mm + float(half) + 10.f);
+        d->cameras.light->setPosition(pos);
+        d->cameras.light->setViewCenter(centre);
+        d->cameras.light->setUpVector(lightUp);
+        d->cameras.light->lens()->setProjectionMatrix(proj);
+        for (viewport::SceneEffect* e : {d->effect, d->innerEffect}) e->setLightViewProjection(proj * view);
     }
     d->input->setViewAxes(mc.right(), mc.up(), mc.forward());
     d->viewMoved = true;
