@@ -57,7 +57,7 @@ void eyeBranch(Qt3DRender::QFrameGraphNode* parent, const QRectF& rect, Qt3DRend
 }  // namespace
 
 StereoFrameGraph::StereoFrameGraph(QObject* surface, const EyeCameras& cameras, const QColor& clearColour,
-                                   Qt3DCore::QNode* sceneRoot)
+                                   Qt3DCore::QNode* sceneRoot, bool withShadowMap)
     : cameras_(cameras)
 {
     auto* surfaceSel = new Qt3DRender::QRenderSurfaceSelector();
@@ -72,31 +72,7 @@ StereoFrameGraph::StereoFrameGraph(QObject* surface, const EyeCameras& cameras, 
 
     // 0. The shadow map: the casters' depth from the light, into a comparison texture
     // (a fetch returns the lit share, bilinear between four texel comparisons).
-    auto* map = new Qt3DRender::QTexture2D(sceneRoot);
-    map->setSize(kShadowMapSize, kShadowMapSize);
-    map->setFormat(Qt3DRender::QAbstractTexture::D24);
-    map->setGenerateMipMaps(false);
-    map->setMagnificationFilter(Qt3DRender::QAbstractTexture::Linear);
-    map->setMinificationFilter(Qt3DRender::QAbstractTexture::Linear);
-    map->wrapMode()->setX(Qt3DRender::QTextureWrapMode::ClampToEdge);
-    map->wrapMode()->setY(Qt3DRender::QTextureWrapMode::ClampToEdge);
-    map->setComparisonFunction(Qt3DRender::QAbstractTexture::CompareLessEqual);
-    map->setComparisonMode(Qt3DRender::QAbstractTexture::CompareRefToTexture);
-    shadowMap_ = map;
-    auto* target = new Qt3DRender::QRenderTarget(sceneRoot);
-    auto* depthOut = new Qt3DRender::QRenderTargetOutput(target);
-    depthOut->setAttachmentPoint(Qt3DRender::QRenderTargetOutput::Depth);
-    depthOut->setTexture(map);
-    target->addOutput(depthOut);
-    auto* mapSel = new Qt3DRender::QRenderTargetSelector(techniques);
-    mapSel->setTarget(target);
-    auto* mapVp = new Qt3DRender::QViewport(mapSel);
-    mapVp->setNormalizedRect(QRectF(0, 0, 1, 1));
-    auto* mapClear = new Qt3DRender::QClearBuffers(mapVp);
-    mapClear->setBuffers(Qt3DRender::QClearBuffers::DepthBuffer);
-    auto* lightSel = new Qt3DRender::QCameraSelector(mapClear);
-    lightSel->setCamera(cameras.light);
-    passFilter(QString::fromLatin1(SceneEffect::kCasterPass), lightSel);
+    if (withShadowMap) buildShadowMap(techniques, cameras.light, sceneRoot);
 
     // 1. One clear of the window for all eyes.
     auto* clearVp = new Qt3DRender::QViewport(techniques);
@@ -120,6 +96,36 @@ StereoFrameGraph::StereoFrameGraph(QObject* surface, const EyeCameras& cameras, 
     new Qt3DRender::QNoDraw(captureCam);
 
     setMode(StereoMode::Mono);
+}
+
+void StereoFrameGraph::buildShadowMap(Qt3DRender::QFrameGraphNode* parent, Qt3DRender::QCamera* light,
+                                      Qt3DCore::QNode* sceneRoot)
+{
+    auto* map = new Qt3DRender::QTexture2D(sceneRoot);
+    map->setSize(kShadowMapSize, kShadowMapSize);
+    map->setFormat(Qt3DRender::QAbstractTexture::D24);
+    map->setGenerateMipMaps(false);
+    map->setMagnificationFilter(Qt3DRender::QAbstractTexture::Linear);
+    map->setMinificationFilter(Qt3DRender::QAbstractTexture::Linear);
+    map->wrapMode()->setX(Qt3DRender::QTextureWrapMode::ClampToEdge);
+    map->wrapMode()->setY(Qt3DRender::QTextureWrapMode::ClampToEdge);
+    map->setComparisonFunction(Qt3DRender::QAbstractTexture::CompareLessEqual);
+    map->setComparisonMode(Qt3DRender::QAbstractTexture::CompareRefToTexture);
+    shadowMap_ = map;
+    auto* target = new Qt3DRender::QRenderTarget(sceneRoot);
+    auto* depthOut = new Qt3DRender::QRenderTargetOutput(target);
+    depthOut->setAttachmentPoint(Qt3DRender::QRenderTargetOutput::Depth);
+    depthOut->setTexture(map);
+    target->addOutput(depthOut);
+    auto* mapSel = new Qt3DRender::QRenderTargetSelector(parent);
+    mapSel->setTarget(target);
+    auto* mapVp = new Qt3DRender::QViewport(mapSel);
+    mapVp->setNormalizedRect(QRectF(0, 0, 1, 1));
+    auto* mapClear = new Qt3DRender::QClearBuffers(mapVp);
+    mapClear->setBuffers(Qt3DRender::QClearBuffers::DepthBuffer);
+    auto* lightSel = new Qt3DRender::QCameraSelector(mapClear);
+    lightSel->setCamera(light);
+    passFilter(QString::fromLatin1(SceneEffect::kCasterPass), lightSel);
 }
 
 void StereoFrameGraph::setClearColour(const QColor& c)

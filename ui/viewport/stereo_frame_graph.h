@@ -37,12 +37,14 @@ public:
     // texels per side of the shadow map: 1024 over the light's field of ~30 mm is
     // 0.03 mm, finer than a pixel at x10 (800 px over 20 mm)
     static constexpr int kShadowMapSize = 1024;
-    // sceneRoot owns the shadow map's texture and render target.
-    StereoFrameGraph(QObject* surface, const EyeCameras& cameras, const QColor& clearColour, Qt3DCore::QNode* sceneRoot);
+    // sceneRoot owns the shadow map's texture and render target; withShadowMap
+    // false: no map branch and shadowMap() is null (for comparisons).
+    StereoFrameGraph(QObject* surface, const EyeCameras& cameras, const QColor& clearColour, Qt3DCore::QNode* sceneRoot,
+                     bool withShadowMap = true);
 
     Qt3DRender::QFrameGraphNode* root() const { return root_; }
     Qt3DRender::QRenderCapture* capture() const { return capture_; }
-    // The casters' depth from the light camera (D24, compare mode LessEqual).
+    // The casters' depth from the light camera (D24, compare mode LessEqual); or null.
     Qt3DRender::QAbstractTexture* shadowMap() const { return shadowMap_; }
     void setClearColour(const QColor& c);
 
@@ -52,12 +54,13 @@ public:
     StereoMode mode() const { return mode_; }
 
 private:
+    void buildShadowMap(Qt3DRender::QFrameGraphNode* parent, Qt3DRender::QCamera* light, Qt3DCore::QNode* sceneRoot);
     Qt3DRender::QFrameGraphNode* root_;
     Qt3DRender::QFrameGraphNode* eyes_ = nullptr;  // parent of the current eye branches
     Qt3DRender::QFrameGraphNode* eyesSlot_;        // where eyes_ hangs (keeps branch order)
     Qt3DRender::QRenderCapture* capture_;
     Qt3DRender::QClearBuffers* clear_;
-    Qt3DRender::QAbstractTexture* shadowMap_;
+    Qt3DRender::QAbstractTexture* shadowMap_ = nullptr;
     EyeCameras cameras_;
     StereoMode mode_ = StereoMode::Mono;
 };

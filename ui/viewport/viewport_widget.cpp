@@ -244,7 +244,10 @@ ViewportWidget::ViewportWidget(QWidget* parent) : QWidget(parent), d(std::make_u
     d->root = new Qt3DCore::QEntity();
     for (Qt3DRender::QCamera** cam : {&d->cameras.centre, &d->cameras.left, &d->cameras.right, &d->cameras.light})
         *cam = new Qt3DRender::QCamera(d->root);
-    d->graph = std::make_unique<viewport::StereoFrameGraph>(d->window, d->cameras, backgroundColour(), d->root);
+    // MICROSIM_VIEWPORT_SHADOWMAP=0: no shadow map, only the planar shadows (comparisons).
+    d->graph = std::make_unique<viewport::StereoFrameGraph>(
+        d->window, d->cameras, backgroundColour(), d->root,
+        qEnvironmentVariable("MICROSIM_VIEWPORT_SHADOWMAP") != QLatin1String("0"));
     using Role = viewport::SceneEffect::MapRole;
     const Role receiver{false, d->graph->shadowMap()};
     d->instrumentEffect = new viewport::SceneEffect(viewport::SceneEffect::Shadow::ClosedSurface, d->root, true, Role{true, nullptr});
