@@ -71,7 +71,8 @@ StereoFrameGraph::StereoFrameGraph(QObject* surface, const EyeCameras& cameras, 
     techniques->addMatch(forward);
 
     // 0. The shadow map: the casters' depth from the light, into a comparison texture
-    // (a fetch returns the lit share, bilinear between four texel comparisons).
+    // (a fetch is one texel comparison: nearest filtering; linear's four comparisons
+    // cost llvmpipe about 3 ms per anaglyph frame at 1024², measured).
     if (withShadowMap) buildShadowMap(techniques, cameras.light, sceneRoot);
 
     // 1. One clear of the window for all eyes.
@@ -105,8 +106,8 @@ void StereoFrameGraph::buildShadowMap(Qt3DRender::QFrameGraphNode* parent, Qt3DR
     map->setSize(kShadowMapSize, kShadowMapSize);
     map->setFormat(Qt3DRender::QAbstractTexture::D24);
     map->setGenerateMipMaps(false);
-    map->setMagnificationFilter(Qt3DRender::QAbstractTexture::Linear);
-    map->setMinificationFilter(Qt3DRender::QAbstractTexture::Linear);
+    map->setMagnificationFilter(Qt3DRender::QAbstractTexture::Nearest);
+    map->setMinificationFilter(Qt3DRender::QAbstractTexture::Nearest);
     map->wrapMode()->setX(Qt3DRender::QTextureWrapMode::ClampToEdge);
     map->wrapMode()->setY(Qt3DRender::QTextureWrapMode::ClampToEdge);
     map->setComparisonFunction(Qt3DRender::QAbstractTexture::CompareLessEqual);

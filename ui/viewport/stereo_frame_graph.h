@@ -34,9 +34,10 @@ struct EyeCameras {
 
 class StereoFrameGraph {
 public:
-    // texels per side of the shadow map: 1024 over the light's field of ~30 mm is
-    // 0.03 mm, finer than a pixel at x10 (800 px over 20 mm)
-    static constexpr int kShadowMapSize = 1024;
+    // Texels per side of the shadow map: over the light's field (the vessels' and
+    // tips' bounds, ~20 mm) 0.04 mm, a 0.7 mm shaft is 18 texels wide. 1024 cost
+    // llvmpipe about 1 ms more per frame (its clear and fill), measured.
+    static constexpr int kShadowMapSize = 512;
     // sceneRoot owns the shadow map's texture and render target; withShadowMap
     // false: no map branch and shadowMap() is null (for comparisons).
     StereoFrameGraph(QObject* surface, const EyeCameras& cameras, const QColor& clearColour, Qt3DCore::QNode* sceneRoot,
