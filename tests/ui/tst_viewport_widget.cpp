@@ -199,6 +199,8 @@ void TstViewportWidget::instrumentShadowOnVessel()
     const QPoint p = w.projectToPixel(top).toPoint(), q = w.projectToPixel(outside).toPoint();
     QVERIFY(shadowed.rect().contains(p) && shadowed.rect().contains(q));
     const QColor inShadow = shadowed.pixelColor(p), sameLit = lit.pixelColor(p);
+    qInfo("vessel top node: %s under the shadow, %s with the forceps away", qPrintable(inShadow.name()),
+          qPrintable(sameLit.name()));
     QVERIFY2(looksLikeVessel(sameLit), qPrintable(sameLit.name()));
     QVERIFY2(looksLikeVessel(inShadow), qPrintable(inShadow.name()));  // darker, not covered by the shaft
     // Facing up, the top gets 0.55 kd of lamp light of its 0.18 + 0.55 + 0.35 (about

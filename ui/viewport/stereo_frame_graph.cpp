@@ -1,5 +1,7 @@
 #include "stereo_frame_graph.h"
 
+#include "scene_effect.h"
+
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QCameraSelector>
 #include <Qt3DRender/QClearBuffers>
@@ -14,8 +16,6 @@
 #include <Qt3DRender/QTechniqueFilter>
 #include <Qt3DRender/QTexture>
 #include <Qt3DRender/QViewport>
-
-#include "scene_effect.h"
 
 namespace ui::viewport {
 
