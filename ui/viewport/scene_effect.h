@@ -11,8 +11,8 @@
 //   kCasterPass) into a depth texture, and the vessels' shading compares against it,
 //   dropping the lamp's share to kShadowLamp where it is covered;
 // - the shadows on the mat are planar: every object is drawn a second time flattened along the
-//   light onto the mat's plane, in the mat's shadowed colour. No shadow map, no
-//   extra render pass per frame; the mat itself is the clear colour (a flat,
+//   light onto the mat's plane, in the mat's shadowed colour: they need neither the
+//   map nor a pass of their own; the mat itself is the clear colour (a flat,
 //   uniformly lit plane seen by a near-orthographic microscope has one colour).
 //
 // Render passes are told apart by the filter key "pass": "colour" (all channels),
