@@ -98,6 +98,14 @@ simcore::SutureObjectDef readSuture(const JsonReader& o, const std::string& name
             if (!pp.has(QStringLiteral("point_mm"))) pp.fail(QStringLiteral("point_mm"), QStringLiteral("is required"));
             d.prePierced.push_back({pp.string(QStringLiteral("vessel")).toStdString(), readVec3(pp, QStringLiteral("point_mm"), {})});
         }
+    if (o.has(QStringLiteral("path_mm")))
+        for (const JsonReader& pt : o.objects(QStringLiteral("path_mm"))) {
+            const simcore::Vec3 p(pt.number(QStringLiteral("x")), pt.number(QStringLiteral("y")), pt.number(QStringLiteral("z")));
+            const simcore::Vec3 before = d.path_mm.empty() ? d.swage_mm : d.path_mm.back();
+            if ((p - before).norm() < 1e-9)
+                o.fail(QStringLiteral("path_mm"), QStringLiteral("point %1 repeats the point before it (or the swage)").arg(d.path_mm.size()));
+            d.path_mm.push_back(p);
+        }
     if (std::abs(d.needleSide.dot(d.direction)) > 0.999)
         o.fail(QStringLiteral("needle_side"), QStringLiteral("must not be parallel to direction"));
     return d;

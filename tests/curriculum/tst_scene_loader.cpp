@@ -59,6 +59,9 @@ void TstSceneLoader::badInputNamesFieldAndReason_data()
     QTest::newRow("unknown type") << head + R"({"name": "v", "type": "sponge"}]})" << "objects[0].type" << "sponge";
     QTest::newRow("duplicate name") << head + R"({"name": "v", "type": "vessel"}, {"name": "v", "type": "vessel"}]})"
                                     << "objects[1].name" << "twice";
+    QTest::newRow("thread path repeats a point")
+        << head + R"({"name": "t", "type": "suture", "swage_mm": {"x": 1, "y": 0, "z": 0}, "path_mm": [{"x": 0, "y": 0, "z": 0}, {"x": 0, "y": 0, "z": 0}]}]})"
+        << "objects[0].path_mm" << "point 1 repeats";
     QTest::newRow("origin not object") << head + R"({"name": "v", "type": "vessel", "origin_mm": [0, 0, 0]}]})"
                                        << "objects[0].origin_mm" << "object";
 }

@@ -333,6 +333,7 @@ private slots:
     void windsTheLongEndAroundTheJaws_data();
     void windsTheLongEndAroundTheJaws();
     void tiesASingleThrow();
+    void laysTheStitchUnderTheSurface();
 };
 
 void TstKnotTying::refusesBadPrograms()
@@ -469,6 +470,46 @@ void TstKnotTying::tiesASingleThrow()
     QCOMPARE(throwKnotted, 200);
     QEXPECT_FAIL("", "no throw around the short end, so no throw cluster and no 'single' (docs/suture.md, Knot tying)", Continue);
     QCOMPARE(correct, 200);
+}
+
+// A stage whose stitch runs under the surface (SutureObjectDef::path_mm): the
+// thread starts on the path, through both walls and the lumens, and the
+// pre-pierced holes are where it crosses the outer surface; a path point that
+// repeats the one before is refused by name.
+void TstKnotTying::laysTheStitchUnderTheSurface()
+{
+    SceneDef scene = knotScene();
+    const std::vector<Vec3> path{Vec3(0.6, 0, 0.51), Vec3(0.45, 0, 0.5), Vec3(0.3, 0, 0.2), Vec3(-0.3, 0, 0.2), Vec3(-0.45, 0, 0.5), Vec3(-0.6, 0, 0.51)};
+    scene.suture->path_mm = path;
+    KnotTyingAutopilot pilot(program({{1, 1}}));
+    AutopilotFeed feed(pilot);
+    SimulationOptions o;
+    o.loop.duration_s = 0.001;
+    Simulation sim(scene, o, feed);
+    feed.attach(sim);
+    std::vector<Vec3> x;
+    sim.setEventSink([&](const StepContext& ctx, std::span<const SimEvent>) {
+        if (ctx.step != 0) return;
+        for (const auto& on : sim.objectNodes())
+            if (on.name == "suture") x = on.positions;
+    });
+    sim.run();
+    QVERIFY(!x.empty());
+    for (const Vec3& c : path) {
+        double best = 1e9;
+        for (const Vec3& p : x) best = std::min(best, (p - c).norm());
+        QVERIFY2(best < 0.1, qPrintable(QString("path point (%1 %2 %3) %4 mm from the thread").arg(c.x()).arg(c.y()).arg(c.z()).arg(best)));
+    }
+    // Between the holes the thread is inside the vessels, under the outer surface.
+    for (const Vec3& p : x)
+        if (std::abs(p.x()) < 0.25) QVERIFY2(p.z() < 0.3, qPrintable(QString("stitch node at z %1").arg(p.z())));
+    scene.suture->path_mm = {Vec3(1, 0, 0.5), Vec3(1, 0, 0.5)};
+    try {
+        validate(scene);
+        QFAIL("accepted a path that repeats a point");
+    } catch (const DefinitionError& e) {
+        QCOMPARE(QString::fromStdString(e.field()), QStringLiteral("SceneDef.suture.path_mm[1]"));
+    }
 }
 
 QTEST_GUILESS_MAIN(TstKnotTying)

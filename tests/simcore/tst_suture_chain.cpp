@@ -7,6 +7,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -22,6 +23,7 @@ private slots:
     void freeEndFollowsTheLeader();
     void inextensibleUnderRandomMotion();
     void needlePoseMatchesPolygon();
+    void laysTheThreadAlongAPath();
 };
 
 void TstSutureChain::definitionDefaults()
@@ -198,5 +200,55 @@ void TstSutureChain::needlePoseMatchesPolygon()
     QVERIFY_THROWS_EXCEPTION(DefinitionError, t.needlePose(1));
 }
 
+// A thread laid along a polyline (a stitch already under the surface): every
+// node behind the swage lies on the path at its rest length from the one
+// before, so the chain starts exact; past the path's end it goes on straight.
+void TstSutureChain::laysTheThreadAlongAPath()
+{
+    Suture s(defaultSutureDef(), Vec3(3.0, 0.0, 0.5), Vec3(-1.0, 0.0, 0.0), Vec3(0.0, 1.0, 0.0));
+    const int first = s.needleEdgeCount(0);
+    const std::vector<Vec3> path{Vec3(0.45, 0, 0.5), Vec3(0.3, 0, 0.2), Vec3(-0.3, 0, 0.2), Vec3(-0.45, 0, 0.5), Vec3(-0.6, 0, 0.5)};
+    const std::vector<Vec3> x = threadAlongPath(s.positions(0), s.restLengths(0), first, path);
+    s.setPositions(0, x);  // refuses any edge off its rest length by 1e-9
+    QVERIFY(test::maxRelativeEdgeError(s) < 1e-12);
+    for (int i = 0; i <= first; ++i) QCOMPARE(x[i], s.positions(0)[i]);
+    // Distance of a point from the polyline swage -> path.
+    std::vector<Vec3> poly{x[first]};
+    poly.insert(poly.end(), path.begin(), path.end());
+    auto offPath = [&](const Vec3& p) {
+        double d = 1e9;
+        for (std::size_t k = 0; k + 1 < poly.size(); ++k) {
+            const Vec3 ab = poly[k + 1] - poly[k];
+            const double t = std::clamp((p - poly[k]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+            d = std::min(d, (poly[k] + t * ab - p).norm());
+        }
+        return d;
+    };
+    double pathLength = 0;
+    for (std::size_t k = 0; k + 1 < poly.size(); ++k) pathLength += (poly[k + 1] - poly[k]).norm();
+    int onPath = 0, after = 0;
+    double arc = 0;
+    for (int i = first + 1; i < int(x.size()); ++i) {
+        arc += s.restLengths(0)[i - 1];
+        if (arc < pathLength - 0.2) {
+            QVERIFY2(offPath(x[i]) < 1e-12, qPrintable(QString("node %1 is %2 mm off the path").arg(i).arg(offPath(x[i]))));
+            ++onPath;
+        } else if (arc > pathLength + 0.2) {
+            // Straight on along the last segment (-x at z = 0.5).
+            QVERIFY(std::abs(x[i].y()) < 1e-12 && std::abs(x[i].z() - 0.5) < 1e-12 && x[i].x() < -0.6);
+            ++after;
+        }
+    }
+    QVERIFY2(onPath > 30 && after > 100, qPrintable(QString("%1 nodes on the path, %2 after it").arg(onPath).arg(after)));
+    // The dip is followed, not cut: a node lies within one segment of each corner.
+    for (const Vec3& c : path) {
+        double best = 1e9;
+        for (const Vec3& p : x) best = std::min(best, (p - c).norm());
+        QVERIFY2(best < s.restLengths(0)[first + 1], qPrintable(QString("corner %1 mm from the nearest node").arg(best)));
+    }
+    QVERIFY_THROWS_EXCEPTION(DefinitionError, threadAlongPath(s.positions(0), s.restLengths(0), first, {Vec3(0, 0, 0), Vec3(0, 0, 0)}));
+}
+
 QTEST_GUILESS_MAIN(TstSutureChain)
 #include "tst_suture_chain.moc"
+

@@ -42,6 +42,11 @@ struct SutureObjectDef {
     std::string heldBy;
     // Walls the thread already passes through at the start, in any order.
     std::vector<PrePierceDef> prePierced;
+    // Where the thread lies at the start, after the swage: a polyline, mm
+    // (empty: straight along direction). A stitch already made runs under the
+    // surface between its holes, as a needle leaves it; a thread laid straight
+    // over them would let a throw slide off across the stitch.
+    std::vector<Vec3> path_mm;
 };
 
 // An instrument a tracker hand drives.

@@ -40,6 +40,14 @@ void validate(const SceneDef& scene)
             if (!interacts(scene, scene.suture->name, pp.vessel))
                 throw DefinitionError(field, "the interaction table must join the suture and the vessel");
         }
+        const auto& path = scene.suture->path_mm;
+        for (std::size_t i = 0; i < path.size(); ++i) {
+            const std::string field = "SceneDef.suture.path_mm[" + std::to_string(i) + "]";
+            if (!path[i].allFinite()) throw DefinitionError(field, "must be finite");
+            const Vec3& before = i == 0 ? scene.suture->swage_mm : path[i - 1];
+            if ((path[i] - before).norm() < 1e-9)
+                throw DefinitionError(field, i == 0 ? "repeats the swage" : "repeats the point before it");
+        }
     }
     bool handTaken[kInstrumentCount] = {false, false};
     for (std::size_t i = 0; i < scene.instruments.size(); ++i) {

@@ -50,6 +50,8 @@ SutureStage::SutureStage(const SceneDef& scene, const Hands& hands, const Tissue
 void SutureStage::reset()
 {
     suture_ = Suture(def_.suture, def_.swage_mm, def_.direction, def_.needleSide);
+    if (!def_.path_mm.empty())
+        suture_.setPositions(0, threadAlongPath(suture_.positions(0), suture_.restLengths(0), suture_.needleEdgeCount(0), def_.path_mm));
     for (auto& h : holds_) h = Hold{};
     pierceIds_.clear();
     pierceLog_.clear();

@@ -166,4 +166,12 @@ private:
     std::unique_ptr<Impl> d;
 };
 
+// A piece's nodes after node `from` laid along a polyline that starts at
+// x[from], each at its rest length from the one before (the first point that
+// far on along the path), so the chain keeps exact edge lengths; past the
+// path's end the thread goes on straight. For setPositions: a stitch already
+// made, a thread laid over or under things. DefinitionError "path_mm[i]" for a
+// non-finite point or one repeating the point before it.
+std::vector<Vec3> threadAlongPath(std::vector<Vec3> x, const std::vector<double>& rest, int from, const std::vector<Vec3>& path);
+
 }  // namespace simcore
