@@ -8,8 +8,11 @@
 #include "bench_tissue_bullet.h"
 #endif
 
+#include <simcore/tissue/grid_multigrid.h>
 #include <simcore/tissue/pcg_newton.h>
 #include <simcore/tissue/relaxation.h>
+
+#include <Eigen/SparseCholesky>
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -24,6 +27,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 
 namespace microsim::bench::tissue {
@@ -68,6 +72,8 @@ double unitCost(const Scenario& sc, simcore::QuasiStaticSolver& solver)
 // (constraint updates, predictor), then iterate while the next iteration is
 // expected to fit the budget (median of the calibration and the last 8 measured
 // iteration costs; zero iterations when even one does not fit).
+bool gFrameLog = false;  // --frame-log: one stderr line per tracked frame
+
 Tracking track(const Scenario& sc, const References& refs, simcore::QuasiStaticSolver& solver, double budgetMs)
 {
     const double calibrated = unitCost(sc, solver);
@@ -83,6 +89,7 @@ Tracking track(const Scenario& sc, const References& refs, simcore::QuasiStaticS
         sc.apply(s, f);
         const auto t0 = Clock::now();
         solver.prepare(s);
+        const double prepareMs = msSince(t0);
         int it = 0;
         while (msSince(t0) + iterCost <= budgetMs) {
             const auto ti = Clock::now();
@@ -100,8 +107,96 @@ Tracking track(const Scenario& sc, const References& refs, simcore::QuasiStaticS
         t.meanError += e / sc.frames;
         t.worstError = std::max(t.worstError, e);
         t.meanResidual += solver.model().residual(s).relative() / sc.frames;
+        if (gFrameLog)
+            std::fprintf(stderr, "  frame %2d: prepare %.2f ms, %d units (unit %.2f ms), frame %.2f ms, error %.4g\n", f,
+                         prepareMs, it, iterCost, frameMs, e);
     }
     return t;
+}
+
+// --probe N: fixed N units per frame, error and relative residual after every unit,
+// and a hash of the final positions (stderr). --probe-direct F: from frame F on, also
+// converge newton-direct from the tracked state and print its error, and the energy and
+// negative pivots of the exact stiffness (Sylvester inertia of its LDLT: the number of
+// unstable directions) there and at the reference. --probe-times: median costs of the
+// solver's passes at the last reference frame instead.
+int gProbeDirect = 0;
+bool gProbeTimes = false;
+
+void probe(const Scenario& sc, const References& refs, simcore::QuasiStaticSolver& solver, int units)
+{
+    if (gProbeTimes) {
+        const auto& mesh = sc.vessel.mesh;
+        const simcore::ForceModel& m = solver.model();
+        MassSpringState st = simcore::restState(mesh);
+        st.positions = refs.frames.back();
+        std::vector<Vec3> f;
+        std::vector<Eigen::Matrix3d> blocks;
+        std::vector<int> dof;
+        const int n = simcore::freeDofMap(mesh, simcore::restState(mesh), dof);
+        std::vector<std::array<int, 2>> ld(m.linkCount());
+        for (std::size_t l = 0; l < ld.size(); ++l) ld[l] = {dof[m.linkNode(l, 0)], dof[m.linkNode(l, 1)]};
+        simcore::GridMultigrid mg(mesh.grid, dof, n);
+        mg.setFineLinks(ld);
+        mg.setOperator(m.stiffness(mesh.restPositions, st.broken, dof, n, true), std::vector<std::uint8_t>(n, 1));
+        Eigen::VectorXd x = Eigen::VectorXd::Random(3 * n), y, z;
+        auto time = [&](const char* what, auto fn) {
+            std::vector<double> c;
+            for (int k = 0; k < 21; ++k) {
+                const auto t0 = Clock::now();
+                fn();
+                c.push_back(msSince(t0));
+            }
+            std::fprintf(stderr, "%s: %.3f ms\n", what, median(c));
+        };
+        time("forces", [&] { m.forces(st.positions, st.broken, f); });
+        time("residual", [&] { (void)m.residual(st); });
+        time("linkBlocks", [&] { m.linkBlocks(st.positions, st.broken, blocks); });
+        time("forcesAndBlocks", [&] { m.forcesAndBlocks(st.positions, st.broken, f, blocks); });
+        time("setFineBlocks", [&] { mg.setFineBlocks(blocks); });
+        time("linkProduct", [&] { simcore::linkProduct(ld, blocks, x, y); });
+        time("vcycle", [&] { mg.apply(x, z); });
+        return;
+    }
+    MassSpringState s = simcore::restState(sc.vessel.mesh);
+    if (auto* p = dynamic_cast<simcore::PcgNewtonSolver*>(&solver)) p->resetWarmStart(s);
+    for (int f = 1; f <= sc.frames; ++f) {
+        sc.apply(s, f);
+        solver.prepare(s);
+        std::fprintf(stderr, "frame %2d predictor %.3g (res %.2g):", f, sc.error(s, refs.frames[f - 1]), solver.model().residual(s).relative());
+        for (int k = 0; k < units; ++k) {
+            solver.iterate(s);
+            std::fprintf(stderr, " %.3g (%.2g)", sc.error(s, refs.frames[f - 1]), solver.model().residual(s).relative());
+        }
+        if (gProbeDirect > 0 && f >= gProbeDirect) {
+            MassSpringState c = s;
+            simcore::NewtonSolver nd(sc.vessel.mesh, kGravity);
+            const double rel = nd.solve(c, 1e-10, 40);
+            std::fprintf(stderr, " | direct from here: %.3g (res %.2g)", sc.error(c, refs.frames[f - 1]), rel);
+            auto inertia = [&](const MassSpringState& st) {
+                std::vector<int> dof;
+                const int n = simcore::freeDofMap(sc.vessel.mesh, st, dof);
+                Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(nd.model().stiffness(st.positions, st.broken, dof, n, false));
+                int neg = 0;
+                for (int i = 0; i < ldlt.vectorD().size(); ++i) neg += ldlt.vectorD()[i] < 0;
+                return neg;
+            };
+            MassSpringState r = c;
+            r.positions = refs.frames[f - 1];
+            std::fprintf(stderr, " energy %.9g neg %d; reference energy %.9g neg %d",
+                         nd.model().potentialEnergy(c.positions, c.broken), inertia(c),
+                         nd.model().potentialEnergy(r.positions, r.broken), inertia(r));
+        }
+        std::fprintf(stderr, "\n");
+    }
+    std::uint64_t h = 1469598103934665603ull;
+    for (const Vec3& p : s.positions)
+        for (int r = 0; r < 3; ++r) {
+            std::uint64_t b;
+            std::memcpy(&b, &p[r], 8);
+            h = (h ^ b) * 1099511628211ull;
+        }
+    std::fprintf(stderr, "state hash %016llx\n", static_cast<unsigned long long>(h));
 }
 
 #ifdef MICROSIM_HAVE_BULLET
@@ -220,7 +315,9 @@ int run(const BenchArgs& args)
     const bool noCache = a.removeAll(QStringLiteral("--no-cache")) > 0;
     // Quick exploration of the default solver's settings: its tracking rows only.
     const bool pcgOnly = a.removeAll(QStringLiteral("--pcg-only")) > 0;
-    int localSweeps = -1, cgIterations = -1, mgDegree = -1;
+    const bool exactTangent = a.removeAll(QStringLiteral("--exact-tangent")) > 0;
+    gFrameLog = a.removeAll(QStringLiteral("--frame-log")) > 0;
+    int localSweeps = -1, cgIterations = -1, mgDegree = -1, probeUnits = 0;
     QString preconditioner;
     QList<int> sizesOption;
     QList<double> deltasOption;
@@ -232,6 +329,9 @@ int run(const BenchArgs& args)
         else if (a[i] == QLatin1String("--cg-iterations") && i + 1 < a.size()) cgIterations = a[++i].toInt();
         else if (a[i] == QLatin1String("--preconditioner") && i + 1 < a.size()) preconditioner = a[++i];
         else if (a[i] == QLatin1String("--mg-degree") && i + 1 < a.size()) mgDegree = a[++i].toInt();
+        else if (a[i] == QLatin1String("--probe") && i + 1 < a.size()) probeUnits = a[++i].toInt();
+        else if (a[i] == QLatin1String("--probe-direct") && i + 1 < a.size()) gProbeDirect = a[++i].toInt();
+        else if (a[i] == QLatin1String("--probe-times")) gProbeTimes = true;
         else if (a[i] == QLatin1String("--deltas") && i + 1 < a.size()) {
             for (const QString& v : a[++i].split(QLatin1Char(','))) deltasOption.append(v.toDouble());
         } else if (a[i] == QLatin1String("--sizes") && i + 1 < a.size()) {
@@ -239,7 +339,7 @@ int run(const BenchArgs& args)
         }
         else {
             std::fprintf(stderr, "bench tissue: unknown option '%s'\n"
-                                 "usage: microsim-cli bench tissue [--json] [--quick] [--plot FILE.svg] [--cache DIR | --no-cache] [--sizes 1000,3000,...] [--deltas 0.2,1] [--local-sweeps N] [--cg-iterations N] [--preconditioner cholesky|ic|multigrid] [--mg-degree N] [--pcg-only]\n",
+                                 "usage: microsim-cli bench tissue [--json] [--quick] [--plot FILE.svg] [--cache DIR | --no-cache] [--sizes 1000,3000,...] [--deltas 0.2,1] [--local-sweeps N] [--cg-iterations N] [--preconditioner cholesky|ic|multigrid] [--mg-degree N] [--exact-tangent] [--pcg-only] [--frame-log] [--probe N [--probe-direct F] [--probe-times]]\n",
                          qPrintable(a[i]));
             return 2;
         }
@@ -279,6 +379,7 @@ int run(const BenchArgs& args)
                 else if (preconditioner == QLatin1String("cholesky")) pcg->def().preconditioner = simcore::PcgPreconditioner::RestCholesky;
                 else if (preconditioner == QLatin1String("multigrid")) pcg->def().preconditioner = simcore::PcgPreconditioner::Multigrid;
                 if (mgDegree > 0) pcg->def().multigrid.smootherDegree = mgDegree;
+                if (exactTangent) pcg->def().exactTangent = true;
                 pcgPtr = pcg.get();
                 err << "tissue: newton-pcg factor " << msSince(t0) << " ms, " << pcg->factorNonZeros() << " nonzeros" << Qt::endl;
                 relax = std::make_unique<simcore::RelaxationSolver>(sc.vessel.mesh, kGravity);
@@ -286,6 +387,10 @@ int run(const BenchArgs& args)
             }
             // The paper's relaxation at its best: alpha searched per mesh, distance
             // limit and force cutoff per budget (tuned at delta = 0.2 R, reused at 1 R).
+            if (probeUnits > 0) {
+                probe(sc, refs, *pcgPtr, probeUnits);
+                continue;
+            }
             if (pcgOnly) {
                 for (double budget : budgets) {
                     const Tracking tp = track(sc, refs, *pcgPtr, budget);
@@ -386,7 +491,7 @@ int run(const BenchArgs& args)
 
     const QJsonObject machine{{"cpu", machineName()}, {"logical_cpus", QThread::idealThreadCount()},
                               {"load_average_start", load0}, {"load_average_end", loadAverage()},
-                              {"note", "shared machine: other builds ran at the same time"}};
+                              {"note", "2 CPUs shared with the other engineers: see the load averages"}};
     if (args.json) {
         QJsonArray jc;
         for (const auto& c : curves) {

@@ -22,6 +22,7 @@ private slots:
     void forcesAreEnergyGradient();
     void stiffnessIsForceJacobian();
     void projectedStiffnessIsPositiveSemiDefinite();
+    void fusedPassMatchesSeparatePasses();
     void gershgorinBoundsHighestFrequency();
     void tearingAndOverStrainEvents();
     void nonHomogeneousVessel();
@@ -128,6 +129,47 @@ void TstTissueForces::projectedStiffnessIsPositiveSemiDefinite()
     const double minProj = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(proj).eigenvalues().minCoeff();
     QVERIFY2(minExact < 0.0, "the perturbation should compress some links enough to make K indefinite");
     QVERIFY(minProj > -1e-9 * proj.norm());
+}
+
+// The solver's one-pass residual and tangent must be the two separate passes bit for
+// bit (the runtime's results must not move), and the dropped geometric terms must turn
+// the projected blocks back into the exact stiffness.
+void TstTissueForces::fusedPassMatchesSeparatePasses()
+{
+    const MassSpringTemplate t = prismStrip(3, 0.0);
+    const ForceModel fm(t, Vec3(0, 0, -9810));
+    MassSpringState s = restState(t);
+    s.positions = perturbed(t, 0.25, 3);  // compressed and stretched links
+    s.broken[1] = 1;
+    std::vector<Vec3> ext(t.nodeCount(), Vec3(3.0, -2.0, 5.0));
+    std::vector<Vec3> f1, f2;
+    std::vector<Eigen::Matrix3d> b1, b2;
+    std::vector<ForceModel::DroppedGeometry> dropped, dropped2;
+    fm.forces(s.positions, s.broken, f1, ext);
+    fm.linkBlocks(s.positions, s.broken, b1, &dropped);
+    fm.forcesAndBlocks(s.positions, s.broken, f2, b2, ext, &dropped2);
+    QVERIFY(f1 == f2);
+    QCOMPARE(b1.size(), b2.size());
+    for (std::size_t l = 0; l < b1.size(); ++l) QVERIFY2(b1[l] == b2[l], qPrintable(QString("link %1").arg(l)));
+    QCOMPARE(dropped.size(), dropped2.size());
+    QVERIFY(!dropped.empty());
+
+    std::vector<int> dof;
+    const int n = freeDofMap(t, s, dof);
+    const Eigen::MatrixXd exact = Eigen::MatrixXd(fm.stiffness(s.positions, s.broken, dof, n, false));
+    std::vector<Eigen::Matrix3d> full = b1;
+    for (const auto& d : dropped) full[d.link] += d.g * (Eigen::Matrix3d::Identity() - d.u * d.u.transpose());
+    Eigen::MatrixXd k = Eigen::MatrixXd::Zero(3 * n, 3 * n);
+    for (std::size_t l = 0; l < full.size(); ++l) {
+        const int a = dof[fm.linkNode(l, 0)], b = dof[fm.linkNode(l, 1)];
+        if (a >= 0) k.block<3, 3>(3 * a, 3 * a) += full[l];
+        if (b >= 0) k.block<3, 3>(3 * b, 3 * b) += full[l];
+        if (a >= 0 && b >= 0) {
+            k.block<3, 3>(3 * a, 3 * b) -= full[l];
+            k.block<3, 3>(3 * b, 3 * a) -= full[l];
+        }
+    }
+    QVERIFY2((k - exact).norm() <= 1e-12 * exact.norm(), qPrintable(QString("%1").arg((k - exact).norm() / exact.norm())));
 }
 
 void TstTissueForces::gershgorinBoundsHighestFrequency()

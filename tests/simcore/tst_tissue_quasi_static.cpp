@@ -86,6 +86,8 @@ private slots:
     void pcgFollowsConstraintChanges();
     void stepIsDeterministic();
     void predictorColumnsAreReusedExactly();
+    void residualReuseKeepsArithmetic();
+    void exactTangentMatchesReference();
     void stepTearsOverstretchedLinks();
 };
 
@@ -324,6 +326,52 @@ void TstTissueQuasiStatic::predictorColumnsAreReusedExactly()
     }
     QCOMPARE(cached.cachedColumns(), std::size_t(3 * (g.nodes.size() + g.second.size())));
     QVERIFY(maxDistance(a.positions, g.vessel.mesh.restPositions) > 0.01);  // it did move
+}
+
+// Consecutive iterations start from the previous line search's residual instead of a
+// new force pass: four iterations of one solver must equal, bit for bit, four solvers
+// that each do one iteration from the same state (none of which has a residual to reuse).
+void TstTissueQuasiStatic::residualReuseKeepsArithmetic()
+{
+    const Grab g = smallVesselGrab();
+    MassSpringState a = restState(g.vessel.mesh);
+    hold(a, g, g.nodes, Vec3::UnitZ());
+    MassSpringState b = a;
+    PcgNewtonSolver one(g.vessel.mesh, kGravity);
+    one.prepare(a);
+    for (int k = 0; k < 4; ++k) one.iterate(a);
+    QVERIFY(one.reusedResiduals() >= 2);
+    for (int k = 0; k < 4; ++k) {
+        PcgNewtonSolver fresh(g.vessel.mesh, kGravity);
+        if (k > 0) fresh.resetWarmStart(b);  // held nodes already placed: no predictor motion
+        fresh.prepare(b);
+        fresh.iterate(b);
+        QCOMPARE(fresh.reusedResiduals(), 0L);
+    }
+    QVERIFY(a.positions == b.positions);
+    // A changed state (an external force) must not reuse the residual.
+    a.externalForces.assign(g.vessel.mesh.nodeCount(), Vec3::Zero());
+    a.externalForces[g.second[0]] = Vec3(0, 0, 50);
+    const long before = one.reusedResiduals();
+    one.iterate(a);
+    QCOMPARE(one.reusedResiduals(), before);
+}
+
+// Conjugate gradients on the exact tangent (opt-in) converge to the same equilibrium.
+void TstTissueQuasiStatic::exactTangentMatchesReference()
+{
+    const Grab g = smallVesselGrab();
+    const MassSpringState ref = reference(g, true);
+    PcgNewtonDef def;
+    def.exactTangent = true;
+    PcgNewtonSolver pcg(g.vessel.mesh, kGravity, def);
+    MassSpringState s = restState(g.vessel.mesh);
+    hold(s, g, g.nodes, Vec3::UnitZ());
+    hold(s, g, g.second, -Vec3::UnitY());
+    pcg.step(s, 20);
+    const double err = maxDistance(s.positions, ref.positions) / g.delta;
+    qInfo("exact tangent: error %.3e of delta after 20 iterations", err);
+    QVERIFY2(err < 1e-8, qPrintable(QString("error %1").arg(err)));
 }
 
 void TstTissueQuasiStatic::stepTearsOverstretchedLinks()

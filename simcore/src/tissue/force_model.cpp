@@ -153,13 +153,28 @@ ForceModel::Residual ForceModel::residual(const MassSpringState& s) const
 
 namespace {
 
-Eigen::Matrix3d linkBlock(const Vec3& d, double len, const LinkTension& t, bool project)
+// H = T' u u^T + (T / l) (I - u u^T), element by element in raw loops: the ci build
+// keeps Eigen's assertions, which made the 3x3 expression cost twice the link's
+// length, tension and exp together. Same operations in the same order as the
+// expression, so the same bits.
+void linkBlock(const Vec3& d, double len, const LinkTension& t, bool project, Eigen::Matrix3d& h)
 {
-    const Vec3 u = d / len;
-    const Eigen::Matrix3d uu = u * u.transpose();
+    const double u[3] = {d[0] / len, d[1] / len, d[2] / len};
     double g = t.tension / len;
     if (project) g = std::max(g, 0.0);
-    return t.slope * uu + g * (Eigen::Matrix3d::Identity() - uu);
+    double* m = h.data();  // column-major
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r) {
+            const double uu = u[r] * u[c];
+            m[3 * c + r] = t.slope * uu + g * ((r == c ? 1.0 : 0.0) - uu);
+        }
+}
+
+Eigen::Matrix3d linkBlock(const Vec3& d, double len, const LinkTension& t, bool project)
+{
+    Eigen::Matrix3d h;
+    linkBlock(d, len, t, project, h);
+    return h;
 }
 
 }  // namespace
@@ -193,9 +208,10 @@ Eigen::SparseMatrix<double> ForceModel::stiffness(const std::vector<Vec3>& x, co
 }
 
 void ForceModel::linkBlocks(const std::vector<Vec3>& x, const std::vector<std::uint8_t>& broken,
-                            std::vector<Eigen::Matrix3d>& blocks) const
+                            std::vector<Eigen::Matrix3d>& blocks, std::vector<DroppedGeometry>* dropped) const
 {
     blocks.resize(i_.size());
+    if (dropped) dropped->clear();
     for (std::size_t l = 0; l < i_.size(); ++l) {
         if (broken[l]) {
             blocks[l].setZero();
@@ -203,7 +219,37 @@ void ForceModel::linkBlocks(const std::vector<Vec3>& x, const std::vector<std::u
         }
         const Vec3 d = x[j_[l]] - x[i_[l]];
         const double len = d.norm();
-        blocks[l] = linkBlock(d, len, tension(l, len), true);
+        const LinkTension t = tension(l, len);
+        linkBlock(d, len, t, true, blocks[l]);
+        if (dropped && t.tension < 0.0) dropped->push_back({static_cast<int>(l), t.tension / len, d / len});
+    }
+}
+
+void ForceModel::forcesAndBlocks(const std::vector<Vec3>& x, const std::vector<std::uint8_t>& broken,
+                                 std::vector<Vec3>& f, std::vector<Eigen::Matrix3d>& blocks,
+                                 const std::vector<Vec3>& external, std::vector<DroppedGeometry>* dropped) const
+{
+    checkExternal(external);
+    const std::size_t n = nodeCount();
+    f.resize(n);
+    blocks.resize(i_.size());
+    if (dropped) dropped->clear();
+    for (std::size_t a = 0; a < n; ++a) f[a] = mesh_->masses[a] * gravity_;
+    if (!external.empty())
+        for (std::size_t a = 0; a < n; ++a) f[a] += external[a];
+    for (std::size_t l = 0; l < i_.size(); ++l) {
+        if (broken[l]) {
+            blocks[l].setZero();
+            continue;
+        }
+        const Vec3 d = x[j_[l]] - x[i_[l]];
+        const double len = d.norm();
+        const LinkTension t = tension(l, len);
+        const Vec3 fl = (t.tension / len) * d;
+        f[i_[l]] += fl;
+        f[j_[l]] -= fl;
+        linkBlock(d, len, t, true, blocks[l]);
+        if (dropped && t.tension < 0.0) dropped->push_back({static_cast<int>(l), t.tension / len, d / len});
     }
 }
 

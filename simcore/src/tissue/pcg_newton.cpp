@@ -111,6 +111,7 @@ void PcgNewtonSolver::updateConstraints(const MassSpringState& s)
 {
     cachedHeld_ = s.held;
     cachedPreconditioner_ = def_.preconditioner;
+    ++constraintGeneration_;
     // Breadth-first from the held nodes, localDepth links deep.
     {
         const auto& m = model_.mesh();
@@ -238,6 +239,16 @@ void PcgNewtonSolver::applyPreconditioner(const Eigen::VectorXd& r, Eigen::Vecto
 void PcgNewtonSolver::applyStiffness(const Eigen::VectorXd& p, Eigen::VectorXd& y) const
 {
     linkProduct(linkDofs_, blocks_, p, y);
+    if (productExact_)
+        for (const auto& dg : dropped_) {
+            const int a = linkDofs_[dg.link][0], b = linkDofs_[dg.link][1];
+            Vec3 d = Vec3::Zero();
+            if (a >= 0) d += p.segment<3>(3 * a);
+            if (b >= 0) d -= p.segment<3>(3 * b);
+            const Vec3 h = dg.g * (d - dg.u.dot(d) * dg.u);
+            if (a >= 0) y.segment<3>(3 * a) += h;
+            if (b >= 0) y.segment<3>(3 * b) -= h;
+        }
     y.array() *= heldMask_.array();
 }
 
@@ -251,6 +262,17 @@ void PcgNewtonSolver::residual(const MassSpringState& s, Eigen::VectorXd& r) con
     r.array() *= heldMask_.array();
 }
 
+bool PcgNewtonSolver::residualCached(const MassSpringState& s) const
+{
+    const ResidualCache& c = rcache_;
+    return c.valid && c.constraints == constraintGeneration_ && c.x.size() == s.positions.size() &&
+           std::equal(c.x.begin(), c.x.end(), s.positions.begin(),
+                      [](const Vec3& a, const Vec3& b) { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; }) &&
+           c.broken == s.broken && c.external.size() == s.externalForces.size() &&
+           std::equal(c.external.begin(), c.external.end(), s.externalForces.begin(),
+                      [](const Vec3& a, const Vec3& b) { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; });
+}
+
 void PcgNewtonSolver::iterate(MassSpringState& s)
 {
     if (dofCount_ == 0) return;
@@ -259,14 +281,27 @@ void PcgNewtonSolver::iterate(MassSpringState& s)
     // faults cost as much as a sweep over the links.
     auto& w = work_;
     Eigen::VectorXd& r = w.r;
-    residual(s, r);
+    if (residualCached(s)) {
+        std::swap(r, w.r1);
+        ++reusedResiduals_;
+        model_.linkBlocks(s.positions, s.broken, blocks_, def_.exactTangent ? &dropped_ : nullptr);
+    } else {
+        // One pass for the residual and the tangent blocks.
+        model_.forcesAndBlocks(s.positions, s.broken, forces_, blocks_, s.externalForces,
+                               def_.exactTangent ? &dropped_ : nullptr);
+        r.resize(3 * dofCount_);
+        for (std::size_t a = 0; a < forces_.size(); ++a)
+            if (dof_[a] >= 0) r.segment<3>(3 * dof_[a]) = forces_[a];
+        r.array() *= heldMask_.array();
+    }
+    rcache_.valid = false;
     const double r0 = r.norm();
     if (r0 == 0.0) {
         lastX_ = s.positions;
         return;
     }
-    model_.linkBlocks(s.positions, s.broken, blocks_);
     if (effectivePreconditioner() == PcgPreconditioner::Multigrid) factor_->mg->setFineBlocks(blocks_);
+    productExact_ = def_.exactTangent && !dropped_.empty();
 
     // K p = r (K = -df/dx): preconditioned conjugate gradients from p = 0.
     Eigen::VectorXd &p = w.p, &res = w.res, &z = w.z, &dir = w.dir, &q = w.q;
@@ -279,7 +314,13 @@ void PcgNewtonSolver::iterate(MassSpringState& s)
     for (int k = 0; k < def_.cgIterations; ++k) {
         ++lastCg_;
         applyStiffness(dir, q);
-        const double dq = dir.dot(q);
+        double dq = dir.dot(q);
+        if (!(dq > 0.0) && k == 0 && productExact_) {
+            // Negative curvature along the first direction: the projected tangent.
+            productExact_ = false;
+            applyStiffness(dir, q);
+            dq = dir.dot(q);
+        }
         if (!(dq > 0.0)) break;
         const double a = rz / dq;
         p.noalias() += a * dir;
@@ -307,7 +348,14 @@ void PcgNewtonSolver::iterate(MassSpringState& s)
             if (dof_[a] >= 0 && !s.held[a]) s.positions[a] = x0[a] + t * p.segment<3>(3 * dof_[a]);
         if (k == def_.lineSearchSteps) break;
         residual(s, w.r1);
-        if (w.r1.norm() < r0) break;
+        if (w.r1.norm() < r0) {
+            rcache_.valid = true;
+            rcache_.constraints = constraintGeneration_;
+            rcache_.x = s.positions;
+            rcache_.broken = s.broken;
+            rcache_.external = s.externalForces;
+            break;
+        }
     }
     lastX_ = s.positions;
 }

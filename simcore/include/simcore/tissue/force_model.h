@@ -63,9 +63,24 @@ public:
     // compressed links so K is positive semi-definite (Newton then always descends).
     Eigen::SparseMatrix<double> stiffness(const std::vector<Vec3>& x, const std::vector<std::uint8_t>& broken,
                                           const std::vector<int>& dof, int dofCount, bool projectSpd) const;
-    // Per-link 3x3 stiffness block H_l (K_ii += H, K_ij -= H), projected to PSD.
+    // What the projection of a compressed link drops: its negative geometric stiffness
+    // g = T / l < 0 (uN/mm) across its unit direction u, so that the exact block is
+    // H_l + g (I - u u^T).
+    struct DroppedGeometry {
+        int link = 0;
+        double g = 0.0;  // uN/mm, negative
+        Vec3 u = Vec3::Zero();
+    };
+    // Per-link 3x3 stiffness block H_l (K_ii += H, K_ij -= H), projected to PSD. With
+    // dropped, the links whose projection changed their block are listed there.
     void linkBlocks(const std::vector<Vec3>& x, const std::vector<std::uint8_t>& broken,
-                    std::vector<Eigen::Matrix3d>& blocks) const;
+                    std::vector<Eigen::Matrix3d>& blocks, std::vector<DroppedGeometry>* dropped = nullptr) const;
+
+    // forces() and linkBlocks() in one pass over the links (one length, tension and exp per
+    // link): bit-identical to calling both.
+    void forcesAndBlocks(const std::vector<Vec3>& x, const std::vector<std::uint8_t>& broken, std::vector<Vec3>& f,
+                         std::vector<Eigen::Matrix3d>& blocks, const std::vector<Vec3>& external = {},
+                         std::vector<DroppedGeometry>* dropped = nullptr) const;
 
     // Upper bound on the highest angular frequency sqrt(lambda_max(M^-1 K)) at x,
     // from Gershgorin's theorem on M^-1/2 K M^-1/2, rad/s.

@@ -55,6 +55,11 @@ struct PcgNewtonDef {
     // changes at the finest level only (GridMultigrid::setFineActive). Off: every
     // change rebuilds the hierarchy with the held nodes removed (exact Galerkin levels).
     bool keepHierarchy = false;
+    // Conjugate gradients on the exact tangent (compressed links keep their negative
+    // geometric stiffness; the smoother stays on the projected one). Near buckling the
+    // projected tangent is too stiff along the soft mode and Newton crawls along it.
+    // Negative curvature in the first CG step falls back to the projected tangent.
+    bool exactTangent = false;
 };
 
 class PcgNewtonSolver final : public QuasiStaticSolver {
@@ -80,6 +85,8 @@ public:
     void dropCachedColumns() { columns_.clear(); }
     // Columns K0^-1 e_j held in the cache.
     std::size_t cachedColumns() const { return columns_.size(); }
+    // Iterations that started from the previous line search's residual (no force pass).
+    long reusedResiduals() const { return reusedResiduals_; }
 
 private:
     struct Factor;
@@ -111,6 +118,8 @@ private:
     PcgPreconditioner cachedPreconditioner_ = PcgPreconditioner::RestCholesky;
     bool hierarchyBuilt_ = false;          // keepHierarchy: the all-free hierarchy exists
     std::vector<Eigen::Matrix3d> blocks_;
+    std::vector<ForceModel::DroppedGeometry> dropped_;  // exactTangent: what blocks_ left out
+    bool productExact_ = false;            // applyStiffness() adds dropped_
     Eigen::VectorXd heldMask_;             // 0 on held dofs, 1 elsewhere
     std::vector<Vec3> lastX_;              // positions when the solver last finished
     NodeAdjacency adj_;
@@ -118,6 +127,18 @@ private:
     std::vector<std::array<int, 2>> linkDofs_;  // dof blocks of each link's ends (-1 fixed)
     int lastCg_ = 0;
     mutable std::vector<Vec3> forces_;     // residual() workspace
+    // The line search's last residual, reused by the next iterate() while the state it
+    // was evaluated on is unchanged (same positions, broken links, external forces and
+    // constraint set), which saves one pass over the links per Newton iteration.
+    struct ResidualCache {
+        bool valid = false;
+        long constraints = 0;              // constraintGeneration_ it was computed under
+        std::vector<Vec3> x, external;
+        std::vector<std::uint8_t> broken;
+    } rcache_;
+    long constraintGeneration_ = 0;
+    long reusedResiduals_ = 0;
+    bool residualCached(const MassSpringState& s) const;
     struct Work {
         Eigen::VectorXd r, r1, p, res, z, dir, q;
         std::vector<Vec3> x0;
