@@ -316,6 +316,9 @@ int run(const BenchArgs& args)
     // Quick exploration of the default solver's settings: its tracking rows only.
     const bool pcgOnly = a.removeAll(QStringLiteral("--pcg-only")) > 0;
     const bool exactTangent = a.removeAll(QStringLiteral("--exact-tangent")) > 0;
+    // The default solver spends a budget in CG-step units (PcgWorkUnit::CgStep): a frame
+    // whose budget is smaller than a whole Newton iteration still takes part of one.
+    QString workUnit = QStringLiteral("cg");
     gFrameLog = a.removeAll(QStringLiteral("--frame-log")) > 0;
     int localSweeps = -1, cgIterations = -1, mgDegree = -1, probeUnits = 0;
     QString preconditioner;
@@ -332,6 +335,7 @@ int run(const BenchArgs& args)
         else if (a[i] == QLatin1String("--probe") && i + 1 < a.size()) probeUnits = a[++i].toInt();
         else if (a[i] == QLatin1String("--probe-direct") && i + 1 < a.size()) gProbeDirect = a[++i].toInt();
         else if (a[i] == QLatin1String("--probe-times")) gProbeTimes = true;
+        else if (a[i] == QLatin1String("--work-unit") && i + 1 < a.size()) workUnit = a[++i];
         else if (a[i] == QLatin1String("--deltas") && i + 1 < a.size()) {
             for (const QString& v : a[++i].split(QLatin1Char(','))) deltasOption.append(v.toDouble());
         } else if (a[i] == QLatin1String("--sizes") && i + 1 < a.size()) {
@@ -339,7 +343,7 @@ int run(const BenchArgs& args)
         }
         else {
             std::fprintf(stderr, "bench tissue: unknown option '%s'\n"
-                                 "usage: microsim-cli bench tissue [--json] [--quick] [--plot FILE.svg] [--cache DIR | --no-cache] [--sizes 1000,3000,...] [--deltas 0.2,1] [--local-sweeps N] [--cg-iterations N] [--preconditioner cholesky|ic|multigrid] [--mg-degree N] [--exact-tangent] [--pcg-only] [--frame-log] [--probe N [--probe-direct F] [--probe-times]]\n",
+                                 "usage: microsim-cli bench tissue [--json] [--quick] [--plot FILE.svg] [--cache DIR | --no-cache] [--sizes 1000,3000,...] [--deltas 0.2,1] [--local-sweeps N] [--cg-iterations N] [--preconditioner cholesky|ic|multigrid] [--mg-degree N] [--exact-tangent] [--work-unit iteration|cg] [--pcg-only] [--frame-log] [--probe N [--probe-direct F] [--probe-times]]\n",
                          qPrintable(a[i]));
             return 2;
         }
@@ -380,6 +384,8 @@ int run(const BenchArgs& args)
                 else if (preconditioner == QLatin1String("multigrid")) pcg->def().preconditioner = simcore::PcgPreconditioner::Multigrid;
                 if (mgDegree > 0) pcg->def().multigrid.smootherDegree = mgDegree;
                 if (exactTangent) pcg->def().exactTangent = true;
+                if (workUnit == QLatin1String("cg")) pcg->def().workUnit = simcore::PcgWorkUnit::CgStep;
+                else if (workUnit == QLatin1String("iteration")) pcg->def().workUnit = simcore::PcgWorkUnit::NewtonIteration;
                 pcgPtr = pcg.get();
                 err << "tissue: newton-pcg factor " << msSince(t0) << " ms, " << pcg->factorNonZeros() << " nonzeros" << Qt::endl;
                 relax = std::make_unique<simcore::RelaxationSolver>(sc.vessel.mesh, kGravity);
@@ -448,6 +454,8 @@ int run(const BenchArgs& args)
                                                                 {"preconditioner", preconditionerName(pcgPtr->effectivePreconditioner())},
                                                                 {"mg_smoother_degree", pcgPtr->def().multigrid.smootherDegree},
                                                                 {"predictor", pcgPtr->def().predictor},
+                                                                {"work_unit", pcgPtr->def().workUnit == simcore::PcgWorkUnit::CgStep ? "cg-step" : "newton-iteration"},
+                                                                {"exact_tangent", pcgPtr->def().exactTangent},
                                                                 {"local_sweeps", pcgPtr->def().localSweeps},
                                                                 {"local_depth", pcgPtr->def().localDepth}}));
                 err << "tissue: " << sc.nodes() << " nodes delta " << delta << " budget " << budget << " ms: relaxation "

@@ -88,6 +88,7 @@ private slots:
     void predictorColumnsAreReusedExactly();
     void residualReuseKeepsArithmetic();
     void exactTangentMatchesReference();
+    void cgStepUnitsSplitNewtonIterations();
     void stepTearsOverstretchedLinks();
 };
 
@@ -372,6 +373,57 @@ void TstTissueQuasiStatic::exactTangentMatchesReference()
     const double err = maxDistance(s.positions, ref.positions) / g.delta;
     qInfo("exact tangent: error %.3e of delta after 20 iterations", err);
     QVERIFY2(err < 1e-8, qPrintable(QString("error %1").arg(err)));
+}
+
+// PcgWorkUnit::CgStep: each unit is one CG step of the open Newton iteration, applied at
+// once. Two units (cgIterations = 2) must give a whole Newton iteration bit for bit while
+// its line search accepts the full step; a single unit must already lower the residual
+// (the budgeted benchmark relies on a partial iteration being progress); fixed unit
+// counts are deterministic and converge to the reference.
+void TstTissueQuasiStatic::cgStepUnitsSplitNewtonIterations()
+{
+    const Grab g = smallVesselGrab();
+    const MassSpringState ref = reference(g, false);
+    PcgNewtonDef unitDef;
+    unitDef.workUnit = PcgWorkUnit::CgStep;
+    PcgNewtonSolver whole(g.vessel.mesh, kGravity), units(g.vessel.mesh, kGravity, unitDef);
+    MassSpringState a = restState(g.vessel.mesh);
+    hold(a, g, g.nodes, Vec3::UnitZ());
+    MassSpringState b = a;
+    whole.prepare(a);
+    units.prepare(b);
+    QVERIFY(a.positions == b.positions);
+    const double r0 = units.model().residual(b).relative();
+    units.iterate(b);
+    const double r1 = units.model().residual(b).relative();
+    qInfo("one CG unit: relative residual %.3e -> %.3e (x %.3f)", r0, r1, r1 / r0);
+    QVERIFY2(r1 < 0.3 * r0, qPrintable(QString("%1 -> %2").arg(r0).arg(r1)));
+    units.iterate(b);
+    for (int k = 0; k < 2; ++k) whole.iterate(a);
+    for (int k = 0; k < 3; ++k) units.iterate(b);  // closes the second, opens the third
+    whole.iterate(a);
+    units.iterate(b);
+    QVERIFY(a.positions == b.positions);  // 3 iterations = 6 units
+    for (int k = 0; k < 40; ++k) units.iterate(b);
+    const double err = maxDistance(b.positions, ref.positions) / g.delta;
+    qInfo("46 CG units: error %.3e of delta", err);
+    QVERIFY2(err < 1e-8, qPrintable(QString("error %1").arg(err)));
+    // Deterministic over frames with a fixed unit count, and a frame's predictor closes
+    // the open iteration (an odd unit count leaves one open at every frame's end).
+    std::vector<Vec3> out[2];
+    for (int run = 0; run < 2; ++run) {
+        PcgNewtonSolver qs(g.vessel.mesh, kGravity, unitDef);
+        MassSpringState s = restState(g.vessel.mesh);
+        for (int f = 1; f <= 5; ++f) {
+            for (int n : g.nodes) {
+                s.held[n] = 1;
+                s.positions[n] = g.vessel.mesh.restPositions[n] + 0.01 * f * Vec3::UnitZ();
+            }
+            qs.step(s, 3);
+        }
+        out[run] = s.positions;
+    }
+    QVERIFY(out[0] == out[1]);
 }
 
 void TstTissueQuasiStatic::stepTearsOverstretchedLinks()

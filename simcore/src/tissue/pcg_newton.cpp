@@ -273,10 +273,104 @@ bool PcgNewtonSolver::residualCached(const MassSpringState& s) const
                       [](const Vec3& a, const Vec3& b) { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; });
 }
 
+void PcgNewtonSolver::linearise(const MassSpringState& s, Eigen::VectorXd& r)
+{
+    model_.forcesAndBlocks(s.positions, s.broken, forces_, blocks_, s.externalForces, def_.exactTangent ? &dropped_ : nullptr);
+    r.resize(3 * dofCount_);
+    for (std::size_t a = 0; a < forces_.size(); ++a)
+        if (dof_[a] >= 0) r.segment<3>(3 * dof_[a]) = forces_[a];
+    r.array() *= heldMask_.array();
+}
+
+void PcgNewtonSolver::applyPartialStep(MassSpringState& s)
+{
+    // The trust radius of a whole iteration, on the partial step.
+    const Eigen::VectorXd& p = work_.p;
+    double longest = 0.0;
+    for (int a = 0; a < dofCount_; ++a) longest = std::max(longest, p.segment<3>(3 * a).norm());
+    const double radius = 0.5 * model_.shortestRestLength();
+    const double scale = longest > radius ? radius / longest : 1.0;
+    for (std::size_t a = 0; a < s.positions.size(); ++a)
+        if (dof_[a] >= 0 && !s.held[a]) s.positions[a] = cg_.x0[a] + scale * p.segment<3>(3 * dof_[a]);
+    cg_.left = s.positions;
+    lastX_ = s.positions;
+}
+
+void PcgNewtonSolver::cgUnit(MassSpringState& s)
+{
+    auto& w = work_;
+    Eigen::VectorXd &r = w.r, &p = w.p, &res = w.res, &z = w.z, &dir = w.dir, &q = w.q;
+    // Anyone else moving a node (a new frame, the predictor) or changing the constraints
+    // closes the open iteration, and its step is no longer ours to backtrack.
+    const bool untouched = cg_.constraints == constraintGeneration_ && cg_.left == s.positions &&
+                           cg_.broken == s.broken && cg_.external == s.externalForces;
+    if (!untouched) cg_.open = cg_.haveLast = false;
+    if (cg_.open) {
+        applyPreconditioner(res, z);
+        const double rzNew = res.dot(z);
+        dir = z + (rzNew / cg_.rz) * dir;
+        cg_.rz = rzNew;
+    } else {
+        linearise(s, r);
+        double r0 = r.norm();
+        // The line search of the step that closed the last iteration, deferred to here
+        // where its residual is computed anyway.
+        for (int k = 0; cg_.haveLast && r0 >= cg_.r0 && k < def_.lineSearchSteps; ++k) {
+            for (std::size_t a = 0; a < s.positions.size(); ++a)
+                if (dof_[a] >= 0 && !s.held[a]) s.positions[a] = cg_.x0[a] + 0.5 * (s.positions[a] - cg_.x0[a]);
+            linearise(s, r);
+            r0 = r.norm();
+        }
+        cg_.haveLast = false;
+        lastX_ = s.positions;
+        cg_.left = s.positions;
+        cg_.constraints = constraintGeneration_;
+        cg_.broken = s.broken;
+        cg_.external = s.externalForces;
+        if (r0 == 0.0) return;
+        if (effectivePreconditioner() == PcgPreconditioner::Multigrid) factor_->mg->setFineBlocks(blocks_);
+        productExact_ = def_.exactTangent && !dropped_.empty();
+        cg_.x0 = s.positions;
+        cg_.r0 = r0;
+        cg_.steps = 0;
+        cg_.open = true;
+        p.setZero(r.size());
+        res = r;
+        applyPreconditioner(res, z);
+        dir = z;
+        cg_.rz = res.dot(z);
+    }
+    applyStiffness(dir, q);
+    double dq = dir.dot(q);
+    if (!(dq > 0.0) && cg_.steps == 0 && productExact_) {
+        productExact_ = false;
+        applyStiffness(dir, q);
+        dq = dir.dot(q);
+    }
+    ++cg_.steps;
+    lastCg_ = cg_.steps;
+    if (!(dq > 0.0)) {
+        cg_.open = false;  // no descent along dir: the next unit linearises again
+        return;
+    }
+    const double a = cg_.rz / dq;
+    p.noalias() += a * dir;
+    res.noalias() -= a * q;
+    applyPartialStep(s);
+    if (cg_.steps == def_.cgIterations || res.norm() <= def_.cgTolerance * cg_.r0) {
+        cg_.open = false;
+        cg_.haveLast = true;
+    }
+}
+
 void PcgNewtonSolver::iterate(MassSpringState& s)
 {
     if (dofCount_ == 0) return;
     prepare(s);  // no-op unless held nodes moved since the last call
+    if (def_.workUnit == PcgWorkUnit::CgStep) {
+        cgUnit(s);
+        return;
+    }
     // Member workspace: at 10k nodes every temporary vector is a fresh mapping whose page
     // faults cost as much as a sweep over the links.
     auto& w = work_;

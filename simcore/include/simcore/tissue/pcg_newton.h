@@ -35,6 +35,21 @@ enum class PcgPreconditioner : std::uint8_t {
     Multigrid,
 };
 
+// What one iterate() (one work unit of step()) does.
+enum class PcgWorkUnit : std::uint8_t {
+    // A whole inexact Newton iteration: linearise, cgIterations CG steps, line search.
+    NewtonIteration,
+    // One conjugate-gradient step of the current Newton iteration, its partial step
+    // x0 + p_k applied at once (CG's iterates lower the quadratic model monotonically), so
+    // that a budget smaller than a whole iteration still moves the nodes. The iteration
+    // stays open across calls while nobody else changes the state; the unit that opens
+    // the next one checks the residual and backtracks the last step as the line search
+    // would. Units: the first of an iteration linearises (one pass for residual and
+    // tangent, the fine smoother's blocks) and takes one V-cycle and one product; each
+    // further one takes one V-cycle and one product.
+    CgStep,
+};
+
 struct PcgNewtonDef {
     // Multigrid measured best at 3k and 10k nodes in the tracking benchmark (one
     // iteration costs ~1/3 of a Cholesky-preconditioned one there; docs/tissue.md).
@@ -60,6 +75,7 @@ struct PcgNewtonDef {
     // projected tangent is too stiff along the soft mode and Newton crawls along it.
     // Negative curvature in the first CG step falls back to the projected tangent.
     bool exactTangent = false;
+    PcgWorkUnit workUnit = PcgWorkUnit::NewtonIteration;
 };
 
 class PcgNewtonSolver final : public QuasiStaticSolver {
@@ -97,6 +113,9 @@ private:
     void applyPreconditioner(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
     void applyStiffness(const Eigen::VectorXd& p, Eigen::VectorXd& y) const;
     void residual(const MassSpringState& s, Eigen::VectorXd& r) const;
+    void linearise(const MassSpringState& s, Eigen::VectorXd& r);
+    void cgUnit(MassSpringState& s);
+    void applyPartialStep(MassSpringState& s);
 
     PcgNewtonDef def_;
     std::unique_ptr<Factor> factor_;
@@ -139,6 +158,18 @@ private:
     long constraintGeneration_ = 0;
     long reusedResiduals_ = 0;
     bool residualCached(const MassSpringState& s) const;
+    // PcgWorkUnit::CgStep: the open Newton iteration.
+    struct OpenIteration {
+        bool open = false;
+        int steps = 0;                     // CG steps taken
+        double r0 = 0.0, rz = 0.0;
+        long constraints = 0;
+        std::vector<Vec3> x0;              // positions it linearised at
+        std::vector<Vec3> left;            // positions the last unit left
+        std::vector<Vec3> external;        // external forces it linearised with
+        std::vector<std::uint8_t> broken;  // broken links then
+        bool haveLast = false;             // a finished step to backtrack (x0, r0 of it)
+    } cg_;
     struct Work {
         Eigen::VectorXd r, r1, p, res, z, dir, q;
         std::vector<Vec3> x0;
