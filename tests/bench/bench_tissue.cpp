@@ -24,6 +24,7 @@
 #include <QThread>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -52,20 +53,26 @@ double median(std::vector<double> v)
 }
 
 // Cost of one work unit: median of 5 on the first frame, measured before tracking
-// so that one slow sample (a shared machine) cannot starve a whole run.
-double unitCost(const Scenario& sc, simcore::QuasiStaticSolver& solver)
+// so that one slow sample (a shared machine) cannot starve a whole run. Each sample
+// starts the frame afresh and times its first unit ([0]: for CG-step units the one
+// that opens a Newton iteration, as every frame's first does) and its second ([1]: for
+// CG-step units one that continues the iteration; otherwise a second whole iteration).
+std::array<double, 2> unitCost(const Scenario& sc, simcore::QuasiStaticSolver& solver)
 {
-    MassSpringState s = simcore::restState(sc.vessel.mesh);
-    if (auto* p = dynamic_cast<simcore::PcgNewtonSolver*>(&solver)) p->resetWarmStart(s);
-    sc.apply(s, 1);
-    solver.prepare(s);
-    std::vector<double> c;
+    auto* pcg = dynamic_cast<simcore::PcgNewtonSolver*>(&solver);
+    std::vector<double> c[2];
     for (int k = 0; k < 5; ++k) {
-        const auto t0 = Clock::now();
-        solver.iterate(s);
-        c.push_back(msSince(t0));
+        MassSpringState s = simcore::restState(sc.vessel.mesh);
+        if (pcg) pcg->resetWarmStart(s);
+        sc.apply(s, 1);
+        solver.prepare(s);
+        for (auto& v : c) {
+            const auto t0 = Clock::now();
+            solver.iterate(s);
+            v.push_back(msSince(t0));
+        }
     }
-    return median(c);
+    return {median(c[0]), median(c[1])};
 }
 
 // Runs the 30 frames from the rest shape. Each frame: place the grabs, prepare
@@ -76,27 +83,36 @@ bool gFrameLog = false;  // --frame-log: one stderr line per tracked frame
 
 Tracking track(const Scenario& sc, const References& refs, simcore::QuasiStaticSolver& solver, double budgetMs)
 {
-    const double calibrated = unitCost(sc, solver);
+    const std::array<double, 2> calibrated = unitCost(sc, solver);
     MassSpringState s = simcore::restState(sc.vessel.mesh);
     if (auto* p = dynamic_cast<simcore::PcgNewtonSolver*>(&solver)) {
         p->resetWarmStart(s);
         p->dropCachedColumns();  // the calibration held the first grab already
     }
     Tracking t;
-    std::vector<double> recent{calibrated};
-    double iterCost = calibrated;
+    // CG-step units come in two kinds of different cost: the one that opens a Newton
+    // iteration (linearisation, V-cycle, product) and those that continue it (V-cycle,
+    // product). Each kind has its own running estimate; the calibration seeds both.
+    auto* pcg = dynamic_cast<simcore::PcgNewtonSolver*>(&solver);
+    const bool twoKinds = pcg && pcg->def().workUnit == simcore::PcgWorkUnit::CgStep;
+    std::vector<double> recent[2] = {{calibrated[0]}, {twoKinds ? calibrated[1] : calibrated[0]}};  // [continues]
+    double iterCost = calibrated[0];
     for (int f = 1; f <= sc.frames; ++f) {
         sc.apply(s, f);
         const auto t0 = Clock::now();
         solver.prepare(s);
         const double prepareMs = msSince(t0);
         int it = 0;
-        while (msSince(t0) + iterCost <= budgetMs) {
+        for (;;) {
+            // A frame's first unit always opens (the grabs moved).
+            const int kind = twoKinds && it > 0 && pcg->iterationOpen() ? 1 : 0;
+            iterCost = median(recent[kind]);
+            if (msSince(t0) + iterCost > budgetMs) break;
             const auto ti = Clock::now();
             solver.iterate(s);
-            recent.push_back(msSince(ti));
-            if (recent.size() > 9) recent.erase(recent.begin() + 1);  // keep the calibration
-            iterCost = median(recent);
+            auto& r = recent[kind];
+            r.push_back(msSince(ti));
+            if (r.size() > 9) r.erase(r.begin() + 1);  // keep the calibration
             ++it;
         }
         const double frameMs = msSince(t0);

@@ -92,6 +92,9 @@ public:
     PcgPreconditioner effectivePreconditioner() const;
     // Conjugate-gradient iterations of the last iterate() (at most cgIterations).
     int lastCgIterations() const { return lastCg_; }
+    // PcgWorkUnit::CgStep: a Newton iteration is open, so the next unit continues it (one
+    // V-cycle and one product) unless the state is changed first; otherwise it linearises.
+    bool iterationOpen() const { return cg_.open; }
     // The predictor measures the held nodes' motion from the positions the solver
     // last left (initially the rest shape); call this when the state was changed
     // behind the solver's back.
