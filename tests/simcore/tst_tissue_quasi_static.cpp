@@ -86,6 +86,9 @@ private slots:
     void pcgFollowsConstraintChanges();
     void stepIsDeterministic();
     void predictorColumnsAreReusedExactly();
+    void residualReuseKeepsArithmetic();
+    void exactTangentMatchesReference();
+    void cgStepUnitsSplitNewtonIterations();
     void stepTearsOverstretchedLinks();
 };
 
@@ -324,6 +327,103 @@ void TstTissueQuasiStatic::predictorColumnsAreReusedExactly()
     }
     QCOMPARE(cached.cachedColumns(), std::size_t(3 * (g.nodes.size() + g.second.size())));
     QVERIFY(maxDistance(a.positions, g.vessel.mesh.restPositions) > 0.01);  // it did move
+}
+
+// Consecutive iterations start from the previous line search's residual instead of a
+// new force pass: four iterations of one solver must equal, bit for bit, four solvers
+// that each do one iteration from the same state (none of which has a residual to reuse).
+void TstTissueQuasiStatic::residualReuseKeepsArithmetic()
+{
+    const Grab g = smallVesselGrab();
+    MassSpringState a = restState(g.vessel.mesh);
+    hold(a, g, g.nodes, Vec3::UnitZ());
+    MassSpringState b = a;
+    PcgNewtonSolver one(g.vessel.mesh, kGravity);
+    one.prepare(a);
+    for (int k = 0; k < 4; ++k) one.iterate(a);
+    QVERIFY(one.reusedResiduals() >= 2);
+    for (int k = 0; k < 4; ++k) {
+        PcgNewtonSolver fresh(g.vessel.mesh, kGravity);
+        if (k > 0) fresh.resetWarmStart(b);  // held nodes already placed: no predictor motion
+        fresh.prepare(b);
+        fresh.iterate(b);
+        QCOMPARE(fresh.reusedResiduals(), 0L);
+    }
+    QVERIFY(a.positions == b.positions);
+    // A changed state (an external force) must not reuse the residual.
+    a.externalForces.assign(g.vessel.mesh.nodeCount(), Vec3::Zero());
+    a.externalForces[g.second[0]] = Vec3(0, 0, 50);
+    const long before = one.reusedResiduals();
+    one.iterate(a);
+    QCOMPARE(one.reusedResiduals(), before);
+}
+
+// Conjugate gradients on the exact tangent (opt-in) converge to the same equilibrium.
+void TstTissueQuasiStatic::exactTangentMatchesReference()
+{
+    const Grab g = smallVesselGrab();
+    const MassSpringState ref = reference(g, true);
+    PcgNewtonDef def;
+    def.exactTangent = true;
+    PcgNewtonSolver pcg(g.vessel.mesh, kGravity, def);
+    MassSpringState s = restState(g.vessel.mesh);
+    hold(s, g, g.nodes, Vec3::UnitZ());
+    hold(s, g, g.second, -Vec3::UnitY());
+    pcg.step(s, 20);
+    const double err = maxDistance(s.positions, ref.positions) / g.delta;
+    qInfo("exact tangent: error %.3e of delta after 20 iterations", err);
+    QVERIFY2(err < 1e-8, qPrintable(QString("error %1").arg(err)));
+}
+
+// PcgWorkUnit::CgStep: each unit is one CG step of the open Newton iteration, applied at
+// once. Two units (cgIterations = 2) must give a whole Newton iteration bit for bit while
+// its line search accepts the full step; a single unit must already lower the residual
+// (the budgeted benchmark relies on a partial iteration being progress); fixed unit
+// counts are deterministic and converge to the reference.
+void TstTissueQuasiStatic::cgStepUnitsSplitNewtonIterations()
+{
+    const Grab g = smallVesselGrab();
+    const MassSpringState ref = reference(g, false);
+    PcgNewtonDef unitDef;
+    unitDef.workUnit = PcgWorkUnit::CgStep;
+    PcgNewtonSolver whole(g.vessel.mesh, kGravity), units(g.vessel.mesh, kGravity, unitDef);
+    MassSpringState a = restState(g.vessel.mesh);
+    hold(a, g, g.nodes, Vec3::UnitZ());
+    MassSpringState b = a;
+    whole.prepare(a);
+    units.prepare(b);
+    QVERIFY(a.positions == b.positions);
+    const double r0 = units.model().residual(b).relative();
+    units.iterate(b);
+    const double r1 = units.model().residual(b).relative();
+    qInfo("one CG unit: relative residual %.3e -> %.3e (x %.3f)", r0, r1, r1 / r0);
+    QVERIFY2(r1 < 0.3 * r0, qPrintable(QString("%1 -> %2").arg(r0).arg(r1)));
+    units.iterate(b);
+    for (int k = 0; k < 2; ++k) whole.iterate(a);
+    for (int k = 0; k < 3; ++k) units.iterate(b);  // closes the second, opens the third
+    whole.iterate(a);
+    units.iterate(b);
+    QVERIFY(a.positions == b.positions);  // 3 iterations = 6 units
+    for (int k = 0; k < 40; ++k) units.iterate(b);
+    const double err = maxDistance(b.positions, ref.positions) / g.delta;
+    qInfo("46 CG units: error %.3e of delta", err);
+    QVERIFY2(err < 1e-8, qPrintable(QString("error %1").arg(err)));
+    // Deterministic over frames with a fixed unit count, and a frame's predictor closes
+    // the open iteration (an odd unit count leaves one open at every frame's end).
+    std::vector<Vec3> out[2];
+    for (int run = 0; run < 2; ++run) {
+        PcgNewtonSolver qs(g.vessel.mesh, kGravity, unitDef);
+        MassSpringState s = restState(g.vessel.mesh);
+        for (int f = 1; f <= 5; ++f) {
+            for (int n : g.nodes) {
+                s.held[n] = 1;
+                s.positions[n] = g.vessel.mesh.restPositions[n] + 0.01 * f * Vec3::UnitZ();
+            }
+            qs.step(s, 3);
+        }
+        out[run] = s.positions;
+    }
+    QVERIFY(out[0] == out[1]);
 }
 
 void TstTissueQuasiStatic::stepTearsOverstretchedLinks()

@@ -35,6 +35,21 @@ enum class PcgPreconditioner : std::uint8_t {
     Multigrid,
 };
 
+// What one iterate() (one work unit of step()) does.
+enum class PcgWorkUnit : std::uint8_t {
+    // A whole inexact Newton iteration: linearise, cgIterations CG steps, line search.
+    NewtonIteration,
+    // One conjugate-gradient step of the current Newton iteration, its partial step
+    // x0 + p_k applied at once (CG's iterates lower the quadratic model monotonically), so
+    // that a budget smaller than a whole iteration still moves the nodes. The iteration
+    // stays open across calls while nobody else changes the state; the unit that opens
+    // the next one checks the residual and backtracks the last step as the line search
+    // would. Units: the first of an iteration linearises (one pass for residual and
+    // tangent, the fine smoother's blocks) and takes one V-cycle and one product; each
+    // further one takes one V-cycle and one product.
+    CgStep,
+};
+
 struct PcgNewtonDef {
     // Multigrid measured best at 3k and 10k nodes in the tracking benchmark (one
     // iteration costs ~1/3 of a Cholesky-preconditioned one there; docs/tissue.md).
@@ -55,6 +70,12 @@ struct PcgNewtonDef {
     // changes at the finest level only (GridMultigrid::setFineActive). Off: every
     // change rebuilds the hierarchy with the held nodes removed (exact Galerkin levels).
     bool keepHierarchy = false;
+    // Conjugate gradients on the exact tangent (compressed links keep their negative
+    // geometric stiffness; the smoother stays on the projected one). Near buckling the
+    // projected tangent is too stiff along the soft mode and Newton crawls along it.
+    // Negative curvature in the first CG step falls back to the projected tangent.
+    bool exactTangent = false;
+    PcgWorkUnit workUnit = PcgWorkUnit::NewtonIteration;
 };
 
 class PcgNewtonSolver final : public QuasiStaticSolver {
@@ -71,6 +92,9 @@ public:
     PcgPreconditioner effectivePreconditioner() const;
     // Conjugate-gradient iterations of the last iterate() (at most cgIterations).
     int lastCgIterations() const { return lastCg_; }
+    // PcgWorkUnit::CgStep: a Newton iteration is open, so the next unit continues it (one
+    // V-cycle and one product) unless the state is changed first; otherwise it linearises.
+    bool iterationOpen() const { return cg_.open; }
     // The predictor measures the held nodes' motion from the positions the solver
     // last left (initially the rest shape); call this when the state was changed
     // behind the solver's back.
@@ -80,6 +104,8 @@ public:
     void dropCachedColumns() { columns_.clear(); }
     // Columns K0^-1 e_j held in the cache.
     std::size_t cachedColumns() const { return columns_.size(); }
+    // Iterations that started from the previous line search's residual (no force pass).
+    long reusedResiduals() const { return reusedResiduals_; }
 
 private:
     struct Factor;
@@ -90,6 +116,9 @@ private:
     void applyPreconditioner(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
     void applyStiffness(const Eigen::VectorXd& p, Eigen::VectorXd& y) const;
     void residual(const MassSpringState& s, Eigen::VectorXd& r) const;
+    void linearise(const MassSpringState& s, Eigen::VectorXd& r);
+    void cgUnit(MassSpringState& s);
+    void applyPartialStep(MassSpringState& s);
 
     PcgNewtonDef def_;
     std::unique_ptr<Factor> factor_;
@@ -111,6 +140,8 @@ private:
     PcgPreconditioner cachedPreconditioner_ = PcgPreconditioner::RestCholesky;
     bool hierarchyBuilt_ = false;          // keepHierarchy: the all-free hierarchy exists
     std::vector<Eigen::Matrix3d> blocks_;
+    std::vector<ForceModel::DroppedGeometry> dropped_;  // exactTangent: what blocks_ left out
+    bool productExact_ = false;            // applyStiffness() adds dropped_
     Eigen::VectorXd heldMask_;             // 0 on held dofs, 1 elsewhere
     std::vector<Vec3> lastX_;              // positions when the solver last finished
     NodeAdjacency adj_;
@@ -118,6 +149,30 @@ private:
     std::vector<std::array<int, 2>> linkDofs_;  // dof blocks of each link's ends (-1 fixed)
     int lastCg_ = 0;
     mutable std::vector<Vec3> forces_;     // residual() workspace
+    // The line search's last residual, reused by the next iterate() while the state it
+    // was evaluated on is unchanged (same positions, broken links, external forces and
+    // constraint set), which saves one pass over the links per Newton iteration.
+    struct ResidualCache {
+        bool valid = false;
+        long constraints = 0;              // constraintGeneration_ it was computed under
+        std::vector<Vec3> x, external;
+        std::vector<std::uint8_t> broken;
+    } rcache_;
+    long constraintGeneration_ = 0;
+    long reusedResiduals_ = 0;
+    bool residualCached(const MassSpringState& s) const;
+    // PcgWorkUnit::CgStep: the open Newton iteration.
+    struct OpenIteration {
+        bool open = false;
+        int steps = 0;                     // CG steps taken
+        double r0 = 0.0, rz = 0.0;
+        long constraints = 0;
+        std::vector<Vec3> x0;              // positions it linearised at
+        std::vector<Vec3> left;            // positions the last unit left
+        std::vector<Vec3> external;        // external forces it linearised with
+        std::vector<std::uint8_t> broken;  // broken links then
+        bool haveLast = false;             // a finished step to backtrack (x0, r0 of it)
+    } cg_;
     struct Work {
         Eigen::VectorXd r, r1, p, res, z, dir, q;
         std::vector<Vec3> x0;
