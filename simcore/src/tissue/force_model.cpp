@@ -218,11 +218,17 @@ void ForceModel::linkBlocks(const std::vector<Vec3>& x, const std::vector<std::u
             continue;
         }
         const Vec3 d = x[j_[l]] - x[i_[l]];
-        const double len = d.norm();
-        const LinkTension t = tension(l, len);
-        linkBlock(d, len, t, true, blocks[l]);
-        if (dropped && t.tension < 0.0) dropped->push_back({static_cast<int>(l), t.tension / len, d / len});
+        blockOfLink(l, d, d.norm(), blocks[l], dropped);
     }
+}
+
+LinkTension ForceModel::blockOfLink(std::size_t l, const Vec3& d, double len, Eigen::Matrix3d& block,
+                                    std::vector<DroppedGeometry>* dropped) const
+{
+    const LinkTension t = tension(l, len);
+    linkBlock(d, len, t, true, block);
+    if (dropped && t.tension < 0.0) dropped->push_back({static_cast<int>(l), t.tension / len, d / len});
+    return t;
 }
 
 void ForceModel::forcesAndBlocks(const std::vector<Vec3>& x, const std::vector<std::uint8_t>& broken,
@@ -244,12 +250,10 @@ void ForceModel::forcesAndBlocks(const std::vector<Vec3>& x, const std::vector<s
         }
         const Vec3 d = x[j_[l]] - x[i_[l]];
         const double len = d.norm();
-        const LinkTension t = tension(l, len);
+        const LinkTension t = blockOfLink(l, d, len, blocks[l], dropped);
         const Vec3 fl = (t.tension / len) * d;
         f[i_[l]] += fl;
         f[j_[l]] -= fl;
-        linkBlock(d, len, t, true, blocks[l]);
-        if (dropped && t.tension < 0.0) dropped->push_back({static_cast<int>(l), t.tension / len, d / len});
     }
 }
 

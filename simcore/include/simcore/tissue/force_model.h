@@ -95,6 +95,10 @@ public:
     void checkExternal(const std::vector<Vec3>& external) const;
 
 private:
+    // Link l's tangent block and, for a compressed link, its dropped geometric
+    // term; returns the link's tension (d: the link vector j - i, len its length).
+    LinkTension blockOfLink(std::size_t l, const Vec3& d, double len, Eigen::Matrix3d& block,
+                            std::vector<DroppedGeometry>* dropped) const;
     const MassSpringTemplate* mesh_;
     Vec3 gravity_;
     std::vector<int> i_, j_;
