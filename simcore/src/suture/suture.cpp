@@ -975,47 +975,6 @@ Suture::Suture(const SutureDef& def, const Vec3& swage, const Vec3& direction, c
 
 Suture::~Suture() = default;
 
-std::vector<Vec3> threadAlongPath(std::vector<Vec3> x, const std::vector<double>& rest, int swage, const std::vector<Vec3>& path)
-{
-    std::vector<Vec3> pts{x[swage]};
-    for (std::size_t i = 0; i < path.size(); ++i) {
-        if (!path[i].allFinite()) throw DefinitionError("path_mm[" + std::to_string(i) + "]", "must be finite");
-        if ((path[i] - pts.back()).norm() < 1e-9)
-            throw DefinitionError("path_mm[" + std::to_string(i) + "]", "repeats the point before it (or the swage)");
-        pts.push_back(path[i]);
-    }
-    std::size_t seg = 0;
-    double t = 0.0;
-    for (int k = swage + 1; k < static_cast<int>(x.size()); ++k) {
-        const Vec3 c = x[k - 1];
-        const double r = rest[k - 1];
-        bool placed = false;
-        while (seg + 1 < pts.size()) {
-            const Vec3 a = pts[seg], ab = pts[seg + 1] - pts[seg];
-            // |a + s ab - c| = r: the far root, if it lies ahead of t on this segment.
-            const double A = ab.squaredNorm(), B = 2.0 * ab.dot(a - c), C = (a - c).squaredNorm() - r * r;
-            const double disc = B * B - 4.0 * A * C;
-            if (disc >= 0.0) {
-                const double sRoot = (-B + std::sqrt(disc)) / (2.0 * A);
-                if (sRoot >= t && sRoot <= 1.0) {
-                    t = sRoot;
-                    x[k] = a + sRoot * ab;
-                    placed = true;
-                    break;
-                }
-            }
-            ++seg;
-            t = 0.0;
-        }
-        if (!placed) {
-            const Vec3 dir = pts.size() > 1 ? Vec3((pts.back() - pts[pts.size() - 2]).normalized()) : Vec3((x[k] - c).normalized());
-            x[k] = c + r * dir;
-            seg = pts.size();
-        }
-    }
-    return x;
-}
-
 Suture::Suture(Suture&&) noexcept = default;
 Suture& Suture::operator=(Suture&&) noexcept = default;
 Suture::Suture(const Suture& other) : d(other.d ? std::make_unique<Impl>(*other.d) : nullptr) {}
@@ -1193,6 +1152,47 @@ double Suture::maxEdgeStrain() const
     for (const auto& pc : d->pieces)
         for (std::size_t i = 0; i < pc.rest.size(); ++i) m = std::max(m, std::abs((pc.x[i + 1] - pc.x[i]).norm() / pc.rest[i] - 1.0));
     return m;
+}
+
+std::vector<Vec3> threadAlongPath(std::vector<Vec3> x, const std::vector<double>& rest, int from, const std::vector<Vec3>& path)
+{
+    std::vector<Vec3> pts{x[from]};
+    for (std::size_t i = 0; i < path.size(); ++i) {
+        if (!path[i].allFinite()) throw DefinitionError("path_mm[" + std::to_string(i) + "]", "must be finite");
+        if ((path[i] - pts.back()).norm() < 1e-9)
+            throw DefinitionError("path_mm[" + std::to_string(i) + "]", "repeats the point before it (or the first node)");
+        pts.push_back(path[i]);
+    }
+    std::size_t seg = 0;
+    double t = 0.0;
+    for (int k = from + 1; k < static_cast<int>(x.size()); ++k) {
+        const Vec3 c = x[k - 1];
+        const double r = rest[k - 1];
+        bool placed = false;
+        while (seg + 1 < pts.size()) {
+            const Vec3 a = pts[seg], ab = pts[seg + 1] - pts[seg];
+            // |a + s ab - c| = r: the far root, if it lies ahead of t on this segment.
+            const double A = ab.squaredNorm(), B = 2.0 * ab.dot(a - c), C = (a - c).squaredNorm() - r * r;
+            const double disc = B * B - 4.0 * A * C;
+            if (disc >= 0.0) {
+                const double sRoot = (-B + std::sqrt(disc)) / (2.0 * A);
+                if (sRoot >= t && sRoot <= 1.0) {
+                    t = sRoot;
+                    x[k] = a + sRoot * ab;
+                    placed = true;
+                    break;
+                }
+            }
+            ++seg;
+            t = 0.0;
+        }
+        if (!placed) {
+            const Vec3 dir = pts.size() > 1 ? Vec3((pts.back() - pts[pts.size() - 2]).normalized()) : Vec3((x[k] - c).normalized());
+            x[k] = c + r * dir;
+            seg = pts.size();
+        }
+    }
+    return x;
 }
 
 }  // namespace simcore
