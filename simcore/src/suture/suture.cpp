@@ -851,8 +851,12 @@ struct Suture::Impl {
             for (auto& pc : pieces) pc.vel.assign(pc.x.size(), Vec3::Zero());
             return;
         }
-        const Vec3 g = gravity ? Vec3(def.gravity_mm_per_s2 * dt * dt) : Vec3::Zero();
-        const double keep = 1.0 - def.velocityDamping;
+        // In a liquid the thread is overdamped: it sinks at its drag-limited
+        // speed and carries no momentum from one step to the next.
+        const bool liquid = def.sinkSpeed_mm_per_s > 0.0;
+        const Vec3 sink = def.gravity_mm_per_s2.squaredNorm() > 0 ? Vec3(def.gravity_mm_per_s2.normalized() * (def.sinkSpeed_mm_per_s * dt)) : Vec3::Zero();
+        const Vec3 g = !gravity ? Vec3::Zero() : liquid ? sink : Vec3(def.gravity_mm_per_s2 * dt * dt);
+        const double keep = liquid ? 0.0 : 1.0 - def.velocityDamping;
         for (auto& pc : pieces) {
             pc.start = pc.x;
             pc.contact.assign(pc.x.size(), 0);

@@ -34,6 +34,7 @@ void validate(const SutureDef& d)
     need(d.needleEdges >= 1 && d.needleEdges <= 256, "needleEdges", "must be in [1, 256]");
     need(d.needleMass_g > 0, "needleMass_g", "must be positive");
     need(d.velocityDamping >= 0 && d.velocityDamping <= 1, "velocityDamping", "must be in [0, 1]");
+    need(std::isfinite(d.sinkSpeed_mm_per_s) && d.sinkSpeed_mm_per_s >= 0, "sinkSpeed_mm_per_s", "must be finite and >= 0");
     need(d.contactIterations >= 1 && d.contactIterations <= 64, "contactIterations", "must be in [1, 64]");
 }
 

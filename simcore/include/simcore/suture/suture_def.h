@@ -31,6 +31,15 @@ struct SutureDef {
     // Dynamics of the free stretches (position-based, exact edge lengths).
     Vec3 gravity_mm_per_s2{0.0, 0.0, -9810.0};
     double velocityDamping = 0.1;      // fraction of the velocity removed per step, dimensionless [0, 1]
+    // The medium. 0: air, the inertial model above (terminal speed about
+    // 90 mm/s at 1 ms steps; slender-body drag in air gives about 70 mm/s).
+    // > 0: a liquid (a field irrigated with saline), where the thread is
+    // overdamped (its relaxation time, about 0.2 ms, is shorter than a step):
+    // no momentum is carried between steps and free nodes sink at this speed
+    // along gravity. 10-0 nylon across saline: 0.24 mm/s (Lamb's drag
+    // 4 pi mu U / ln(7.4 / Re), mu = 1e-3 Pa s, against the buoyant weight
+    // (1140 - 1005) kg/m^3 * g * pi d^2 / 4), mm/s, >= 0.
+    double sinkSpeed_mm_per_s = 0.0;
     int contactIterations = 4;         // contact / length alternations per step (>= 1)
     // Soft constraints let go when the thread leaves them: pierce when the thread
     // end passes the hole, drape when the thread pulls away from the object.
