@@ -1,0 +1,383 @@
+// A throw tied by scripted motion of two grasps: the needle holder holds the
+// needle and winds the long end once around the short strand, whose end the
+// other hand holds up; the hands then cross and pull apart along the stitch
+// line. The stitch is pinned under a floor, as tissue holds it. Everything else
+// is the suture's physics (follow-the-leader, self-contact, the stretch rule).
+// The motion ties a `single` of either hand with gravity off while tying; the
+// throw then holds under gravity, in air and in saline. It is not a robust
+// motion: any sinking while tying (0.01 mm/s is enough) or a second throw
+// leaves no knot (docs/suture.md, Knot tying, session 7).
+// Exploration (the `explore` case, skipped unless KM_SET is set):
+//   KM_SET="key=value,..."  other knobs (keys and defaults: knobs() below)
+//   KM_TRACE                phase reports, KM_WIND the paper crossing while
+//                           circling, KM_GAP the closest edges of the two strands,
+//                           KM_EVERY=N closures every N steps of a move
+//   KM_DUMP=file            the thread every KM_DUMP_EVERY (50) steps, "F t.." and
+//                           "P x y z" lines, for /work/tools/dumpviz.py
+#include <simcore/math/closest_points.h>
+#include <simcore/suture/knot.h>
+#include <simcore/suture/suture.h>
+
+#include <QtTest>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <map>
+#include <random>
+#include <string>
+
+#include "suture_test_util.h"
+
+using namespace simcore;
+
+namespace {
+
+using Knobs = std::map<std::string, double>;
+
+// The tuned motion (lengths mm, durations s).
+Knobs knobs(const char* set = nullptr)
+{
+    std::map<std::string, double> p{
+        {"long", 6.0},   {"short", 3.0},  {"lift", 2.5},   {"lean", 0.5},  {"coil_f", 0.3},     {"coil_r", 0.3},
+        {"slack", 0.3},  {"pull_h", 0.3}, {"wind", -1},    {"wind2", -1},  {"coil_s", 1.0},     {"move_s", 0.5},
+        {"pull_s", 1.0}, {"settle", 1.0}, {"grav", 0},     {"throws", 1},  {"wraps", 1},        {"wraps2", 1},
+        {"knot_h", 0.15}, {"hold", 0.2},  {"pre_x", 1.5},  {"pre_z", 1.5}, {"mirror", 0},       {"sink", 0.0},
+        {"grav_after", 0}};
+    if (set) {
+        std::string s(set);
+        for (std::size_t pos = 0; pos < s.size();) {
+            std::size_t c = s.find(',', pos);
+            if (c == std::string::npos) c = s.size();
+            const std::string item = s.substr(pos, c - pos);
+            const std::size_t eq = item.find('=');
+            if (eq != std::string::npos) p[item.substr(0, eq)] = std::atof(item.substr(eq + 1).c_str());
+            pos = c + 1;
+        }
+    }
+    return p;
+}
+
+// The part of the knot diagnostics that does not depend on where the ends
+// lie: each end continued 50 mm along each of 26 directions.
+int trefoilClosures(const std::vector<Vec3>& core, long long det)
+{
+    std::vector<Vec3> dirs;
+    for (int a = -1; a <= 1; ++a)
+        for (int b = -1; b <= 1; ++b)
+            for (int c = -1; c <= 1; ++c)
+                if (a || b || c) dirs.push_back(Vec3(a, b, c).normalized());
+    int n = 0;
+    for (const Vec3& da : dirs)
+        for (const Vec3& db : dirs) {
+            std::vector<Vec3> c = core;
+            c.insert(c.begin(), core.front() + 50.0 * da);
+            c.push_back(core.back() + 50.0 * db);
+            n += knotDeterminant(c, Vec3(0.31, 0.17, 0.93)) == det;
+        }
+    return n;
+}
+
+Quat turnFromTo(const Vec3& a, const Vec3& b) { return Quat::FromTwoVectors(a, b); }
+
+Vec3 turnAtRate(const Vec3& a, const Vec3& b, double f)
+{
+    if (a.dot(b) < -0.99) {  // reversed: by way of the vertical
+        const Vec3 mid = (Vec3::UnitZ() - Vec3::UnitZ().dot(a) * a).normalized();
+        return f < 0.5 ? turnAtRate(a, mid, 2 * f) : turnAtRate(mid, b, 2 * f - 1);
+    }
+    return (Quat::Identity().slerp(f, Quat::FromTwoVectors(a, b)) * a).normalized();
+}
+
+
+struct TieOutcome {
+    double maxEdgeError = 0;              // over every step, relative
+    std::map<std::string, int> views;     // "label throws handedness" over 200 random views
+    int trefoilClosures = 0;              // of 676, swage to short end
+    double loop_mm = 0;                   // the recogniser's loop (the 11 mm stitch under the floor included)
+};
+
+TieOutcome tie(Knobs P)
+{
+    const bool trace = std::getenv("KM_TRACE") != nullptr;
+    SutureDef def;
+    def.length_mm = 20.0;
+    def.sinkSpeed_mm_per_s = P["sink"];
+    const double r = 0.5 * def.diameter_mm;
+    const double a = 0.45;
+    // The stitch takes what the long and the short strand leave: a U under the floor.
+    const Vec3 L(a, 0, 0), S(-a, 0, 0);
+    const double my = P["mirror"] > 0 ? -1.0 : 1.0;  // the whole motion mirrored in y
+    const double depth = 0.5 * (def.length_mm - P["long"] - P["short"] - 2 * a);
+    Suture s(def, Vec3(a + P["long"], 0, r), Vec3(-1, 0, 0), Vec3(0, my, 0));
+    const int first = s.needleEdgeCount(0);
+    const std::vector<Vec3> path{Vec3(a, 0, r), Vec3(a, 0, -depth), Vec3(-a, 0, -depth), Vec3(-a, 0, r), Vec3(-a - 0.1, 0, r)};
+    s.setPositions(0, threadAlongPath(s.positions(0), s.restLengths(0), first, path));
+    const auto& x0 = s.positions(0);
+    std::vector<double> arc{0.0};
+    for (double l : s.restLengths(0)) arc.push_back(arc.back() + l);
+    auto nearest = [&](const Vec3& q) {
+        int b = first;
+        for (int i = first; i < int(x0.size()); ++i)
+            if ((x0[i] - q).norm() < (x0[b] - q).norm()) b = i;
+        return b;
+    };
+    const int iL = nearest(L), iS = nearest(S);
+    for (int i = iL; i <= iS; ++i) s.grasp(0, arc[i], x0[i]);
+    s.addPlane({Vec3(0, 0, 0), Vec3::UnitZ()});
+    s.setGravityEnabled(P["grav"] > 0);
+    const int iShort = int(x0.size()) - 1;  // the short end's last node
+    if (trace) std::printf("holes %d %d (arc %.2f..%.2f), short grasp %d, nodes %d\n", iL, iS, arc[iL], arc[iS], iShort, int(x0.size()));
+
+    const NeedlePose pose0 = s.needlePose(0);
+    const int hn = s.graspNeedle(pose0);
+    const int hs = s.grasp(0, arc[iShort], x0[iShort] + Vec3(0.3, 0, 0));  // slack: a taut grasp at a corner is a stretch
+    const Vec3 swageOff = pose0.orientation.conjugate() * (x0[first] - pose0.position);  // local
+    const Vec3 tipDir0 = (x0[0] - x0[first]).normalized();                                 // swage to tip, world
+    Vec3 swage = x0[first], shortHand = x0[iShort] + Vec3(0.3, 0, 0), tipDir = tipDir0;
+    double maxEdge = 0;
+    double t = 0;
+    auto place = [&] {
+        NeedlePose p;
+        p.orientation = turnFromTo(tipDir0, tipDir) * pose0.orientation;
+        p.position = swage - p.orientation * swageOff;
+        s.moveNeedle(hn, p);
+        s.moveHard(hs, shortHand);
+    };
+    FILE* dump = std::getenv("KM_DUMP") ? std::fopen(std::getenv("KM_DUMP"), "w") : nullptr;
+    int stepNo = 0;
+    double prevEdge = 0;
+    auto after = [&] {
+        t += 1e-3;
+        maxEdge = std::max(maxEdge, test::maxRelativeEdgeError(s));
+        if (trace && maxEdge > 1e-6 && prevEdge <= 1e-6) std::printf("  edge error %.1e first at t=%.3f\n", maxEdge, t);
+        prevEdge = maxEdge;
+        if (dump && ++stepNo % std::atoi(std::getenv("KM_DUMP_EVERY") ? std::getenv("KM_DUMP_EVERY") : "50") == 0) {
+            std::fprintf(dump, "F t%.3f\n", t);
+            for (const Vec3& q : s.positions(0)) std::fprintf(dump, "P %.5f %.5f %.5f\n", q.x(), q.y(), q.z());
+        }
+    };
+    auto stepTo = [&] {
+        place();
+        s.step(1e-3);
+        after();
+    };
+    // Straight-line moves of both hands over `dur` seconds.
+    auto move = [&](double dur, const Vec3& sw, const Vec3& sh, const Vec3& dir) {
+        const Vec3 sw0 = swage, sh0 = shortHand, d0 = tipDir;
+        const int n = std::max(1, int(std::lround(dur / 1e-3)));
+        for (int k = 1; k <= n; ++k) {
+            const double f = double(k) / n;
+            swage = sw0 + f * (sw - sw0);
+            shortHand = sh0 + f * (sh - sh0);
+            // Turned on the great circle (through +z when reversed): a linear
+            // blend would flip the needle through the knot in one step.
+            tipDir = turnAtRate(d0, dir, f);
+            stepTo();
+            if (std::getenv("KM_EVERY") && k % std::atoi(std::getenv("KM_EVERY")) == 0) {
+                const auto& x = s.positions(0);
+                double minD = 1e9;
+                int mi = 0, mj = 0;
+                for (int i = first; i <= iL; ++i)
+                    for (int j = iS; j <= iShort; ++j)
+                        if ((x[i] - x[j]).norm() < minD) minD = (x[i] - x[j]).norm(), mi = i, mj = j;
+                std::printf("   t=%.3f closures %d, strands closest %.3f mm at nodes %d (%.2f %.2f %.2f) / %d\n", t,
+                            trefoilClosures(std::vector<Vec3>(x.begin() + first, x.end()), 3), minD, mi, x[mi].x(), x[mi].y(), x[mi].z(), mj);
+            }
+        }
+    };
+    auto report = [&](const char* what) {
+        if (!trace) return;
+        const auto& x = s.positions(0);
+        std::vector<Vec3> core(x.begin() + first, x.begin() + iShort + 1);
+        const KnotResult k = recogniseKnot(x, Vec3(0.3, 0.2, 1.0));
+        std::printf("[%s] t=%.2f core closures det3 %d det5 %d det9 %d, whole det %lld %s throws %d loop %.2f, edge %.1e, strain %.1e\n", what, t,
+                    trefoilClosures(core, 3), trefoilClosures(core, 5), trefoilClosures(core, 9), k.determinant, k.label.c_str(), k.throws,
+                    k.loopLength_mm, maxEdge, s.maxEdgeStrain());
+    };
+    for (int k = 0; k < 100; ++k) stepTo();
+    report("settled");
+
+    Vec3 knot(0, 0, P["knot_h"]);
+    const int throws = int(P["throws"]);
+    for (int th = 0; th < throws; ++th) {
+        const double side = th % 2 == 0 ? 1.0 : -1.0;  // the needle hand starts on the long end's side (+x) for the first throw
+        const int wraps = int(th == 0 ? P["wraps"] : P["wraps2"]);
+        const double wind = my * (th == 0 ? P["wind"] : P["wind2"] * P["wind"]);
+        const Vec3 exitS = th == 0 ? S : knot;
+        const Vec3 qS = exitS + Vec3(-side * P["lean"], 0, P["lift"]);
+        const Vec3 axis = (qS - exitS).normalized();
+        const Vec3 c = exitS + P["coil_f"] * (qS - exitS);
+        Vec3 e1 = Vec3(side, 0, 0) - Vec3(side, 0, 0).dot(axis) * axis;
+        e1.normalize();
+        const Vec3 e2 = axis.cross(e1);
+        const double R = P["coil_r"];
+        // The needle, rigid and held, points away from the short strand
+        // while the hand circles it.
+        if (th == 0) move(P["move_s"], L + Vec3(P["pre_x"], 0, P["pre_z"]), qS, tipDir);
+        move(P["move_s"], c + (R + 0.5) * e1, qS, e1);
+        move(0.3 * P["move_s"], c + R * e1, qS, e1);
+        report("at coil");
+        // The wrap, seen through a crossing done on paper: the needle end led
+        // off past the short strand in front (+y) or behind (-y) and far to
+        // the short end's side, the short end led up and far to the other.
+        auto paper = [&] {
+            const auto& x = s.positions(0);
+            std::string out;
+            for (const double yv : {10.0, -10.0}) {
+                std::vector<Vec3> cl(x.begin() + first, x.end());
+                const Vec3 hA = cl.front(), hB = cl.back();
+                cl.insert(cl.begin(), {Vec3(-side * 60, yv, hA.z()), Vec3(hA.x(), yv, hA.z())});
+                cl.push_back(Vec3(hB.x(), hB.y(), hB.z() + 30));
+                cl.push_back(Vec3(side * 60, 0, hB.z() + 30));
+                out += std::string(yv > 0 ? "front " : " back ") + std::to_string(knotDeterminant(cl, Vec3(0.31, 0.17, 0.93)));
+            }
+            return out;
+        };
+        const int n = int(std::lround(P["coil_s"] * wraps / 1e-3));
+        for (int k = 1; k <= n; ++k) {
+            if (std::getenv("KM_GAP")) {
+                const auto& x = s.positions(0);
+                double g = 1e9;
+                int gi = 0, gj = 0;
+                for (int i = first; i < iL - 3; ++i)
+                    for (int j = iS + 3; j < iShort; ++j) {
+                        const double dd = closestSegmentSegment(x[i], x[i + 1], x[j], x[j + 1]).distance;
+                        if (dd < g) g = dd, gi = i, gj = j;
+                    }
+                if (k % 100 == 0) std::printf("   coil %d: closest edges %d/%d at %.4f mm\n", k, gi, gj, g);
+            }
+            if (std::getenv("KM_WIND") && k % 50 == 0) std::printf("   coil %d/%d paper crossing %s\n", k, n, paper().c_str());
+            const double phi = wind * 2.0 * M_PI * wraps * k / n;
+            const Vec3 radial = std::cos(phi) * e1 + std::sin(phi) * e2;
+            swage = c + R * radial;
+            tipDir = radial;
+            stepTo();
+        }
+        report("coiled");
+        if (trace) std::printf("  paper crossing: %s\n", paper().c_str());
+        // Cross and pull apart along the stitch line, each span left `slack`
+        // short of straight through the knot point.
+        const double lenN = arc[iL] - arc[first], lenS = arc[iShort] - arc[iS];
+        auto reach = [&](double len, const Vec3& hole, double dirX) -> Vec3 {
+            double lo = 0, hi = 20;
+            for (int it = 0; it < 60; ++it) {
+                const double m = 0.5 * (lo + hi);
+                const Vec3 h = knot + Vec3(dirX * m, 0, P["pull_h"]);
+                ((hole - knot).norm() + (h - knot).norm() < len - P["slack"] ? lo : hi) = m;
+            }
+            return knot + Vec3(dirX * lo, 0, P["pull_h"]);
+        };
+        const Vec3 nTarget = reach(th == 0 ? lenN : lenN, L, -side), sTarget = reach(lenS, S, side);
+        move(P["pull_s"], nTarget, sTarget, Vec3(-side, 0, 0));
+        report("pulled");
+        move(P["hold"], swage, shortHand, tipDir);
+        report("held");
+    }
+    s.release(hn);
+    s.release(hs);
+    if (P["grav_after"] > 0) s.setGravityEnabled(true);
+    for (int k = 0; k < int(P["settle"] / 1e-3); ++k) {
+        s.step(1e-3);
+        after();
+    }
+    if (dump) std::fclose(dump);
+    report("released");
+    const auto& x = s.positions(0);
+    TieOutcome out;
+    out.maxEdgeError = maxEdge;
+    out.trefoilClosures = trefoilClosures(std::vector<Vec3>(x.begin() + first, x.end()), 3);
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> g(0.0, 1.0);
+    for (int k = 0; k < 200; ++k) {
+        const Vec3 dir = Vec3(g(rng), g(rng), g(rng)).normalized();
+        const KnotResult kr = recogniseKnot(x, dir);
+        std::string hands;
+        for (const auto& th : kr.throwList) hands += std::string(th.handedness > 0 ? " +" : " -") + (th.isDouble ? "2" : "1");
+        out.views[kr.label + (kr.recognised ? "" : "?") + " " + std::to_string(kr.throws) + hands]++;
+        out.loop_mm = kr.loopLength_mm;
+    }
+    return out;
+}
+
+void print(const TieOutcome& o)
+{
+    for (const auto& [l, n] : o.views) qInfo("  %s: %d/200", l.c_str(), n);
+    qInfo("  trefoil closures %d/676, loop %.2f mm, edge error %.1e", o.trefoilClosures, o.loop_mm, o.maxEdgeError);
+}
+
+}  // namespace
+
+class TstKnotMotion : public QObject {
+    Q_OBJECT
+private slots:
+    void tiesASingleThrowOfEitherHand_data();
+    void tiesASingleThrowOfEitherHand();
+    void theThrowHoldsUnderGravity_data();
+    void theThrowHoldsUnderGravity();
+    void explore();
+};
+
+void TstKnotMotion::tiesASingleThrowOfEitherHand_data()
+{
+    QTest::addColumn<int>("mirror");
+    QTest::addColumn<int>("wraps");
+    QTest::addColumn<QString>("expected");
+    QTest::newRow("as tuned") << 0 << 1 << "single 1 +1";
+    QTest::newRow("mirrored") << 1 << 1 << "single 1 -1";
+    QTest::newRow("control: no turn") << 0 << 0 << "none 0";
+}
+
+void TstKnotMotion::tiesASingleThrowOfEitherHand()
+{
+    QFETCH(int, mirror);
+    QFETCH(int, wraps);
+    QFETCH(QString, expected);
+    Knobs P = knobs();
+    P["mirror"] = mirror;
+    P["wraps"] = wraps;
+    const TieOutcome o = tie(P);
+    print(o);
+    QVERIFY2(o.maxEdgeError < 1e-6, qPrintable(QString("edge error %1").arg(o.maxEdgeError)));
+    // Measured: the mirrored motion gives the mirrored throw, 200 of 200 views
+    // and 676 of 676 closures each.
+    QCOMPARE(o.views.size(), std::size_t(1));
+    QCOMPARE(QString::fromStdString(o.views.begin()->first), expected);
+    // The control's loose strands make a trefoil for a few closures (26 of 676
+    // measured): under 5 %; the throws for at least 600.
+    QVERIFY(wraps == 0 ? o.trefoilClosures < 34 : o.trefoilClosures >= 600);
+}
+
+void TstKnotMotion::theThrowHoldsUnderGravity_data()
+{
+    QTest::addColumn<double>("sink");
+    QTest::newRow("air") << 0.0;
+    QTest::newRow("saline") << 0.24;
+}
+
+void TstKnotMotion::theThrowHoldsUnderGravity()
+{
+    // Gravity comes on when both hands let go, for 3 s: the tied throw holds
+    // (measured loop 10.7 mm in air, 10.9 in saline, against 11.6 held still).
+    QFETCH(double, sink);
+    Knobs P = knobs();
+    P["grav_after"] = 1;
+    P["settle"] = 3.0;
+    P["sink"] = sink;
+    const TieOutcome o = tie(P);
+    print(o);
+    QVERIFY(o.maxEdgeError < 1e-6);
+    QCOMPARE(o.views.size(), std::size_t(1));
+    QCOMPARE(QString::fromStdString(o.views.begin()->first), QString("single 1 +1"));
+}
+
+void TstKnotMotion::explore()
+{
+    const char* set = std::getenv("KM_SET");
+    if (!set) QSKIP("KM_SET=\"key=value,...\" runs the motion with other knobs");
+    print(tie(knobs(set)));
+}
+
+QTEST_GUILESS_MAIN(TstKnotMotion)
+#include "tst_knot_motion.moc"
