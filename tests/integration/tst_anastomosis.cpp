@@ -9,6 +9,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -196,10 +197,48 @@ void TstAnastomosis::expertStitchesPerpendicularAtTheBite_data()
     for (int s = 1; s <= seeds; ++s) QTest::newRow(qPrintable(QString("jitter %1").arg(s))) << QStringList{"--jitter", QString::number(s)};
 }
 
+// The gap between the two cut ends where each stitch joins them, from the dumped
+// final state: on each vessel the node nearest the outer rim of its cut end at
+// the stitch's position round the circumference (angle from +z projected on
+// the first vessel's cross-section, as the metrics measure it).
+std::vector<double> endGapsFromDump(const QJsonObject& run, const QString& dumpFile, const std::vector<double>& positionsDeg)
+{
+    QFile f(dumpFile);
+    if (!f.open(QIODevice::ReadOnly)) qFatal("cannot read %s", qPrintable(dumpFile));
+    const QJsonObject objects = QJsonDocument::fromJson(f.readAll()).object().value("objects").toObject();
+    const QHash<QString, End> ends = endsOf(run, kScene);
+    const End a = ends.value("vessel_a"), b = ends.value("vessel_b");
+    V3 up = sub({0, 0, 1}, scaled(a.axis, a.axis[2]));
+    up = unit(up);
+    const V3 side = {a.axis[1] * up[2] - a.axis[2] * up[1], a.axis[2] * up[0] - a.axis[0] * up[2], a.axis[0] * up[1] - a.axis[1] * up[0]};
+    const double outer = 0.5;  // outer_radius_mm of both vessels in the scene
+    auto nearestNode = [&](const QString& vessel, const V3& p) {
+        V3 best{};
+        double bestD = 1e300;
+        for (const QJsonValue& v : objects.value(vessel).toArray()) {
+            const V3 q = vec(v);
+            const double d = dot(sub(q, p), sub(q, p));
+            if (d < bestD) bestD = d, best = q;
+        }
+        return best;
+    };
+    std::vector<double> gaps;
+    for (double deg : positionsDeg) {
+        const double t = deg * std::numbers::pi / 180.0;
+        const V3 dir = add(scaled(up, std::cos(t)), scaled(side, std::sin(t)));
+        const V3 pa = nearestNode("vessel_a", add(a.cut, scaled(dir, outer)));
+        const V3 pb = nearestNode("vessel_b", add(b.cut, scaled(dir, outer)));
+        gaps.push_back(std::sqrt(dot(sub(pa, pb), sub(pa, pb))));
+    }
+    return gaps;
+}
+
 void TstAnastomosis::expertStitchesPerpendicularAtTheBite()
 {
     QFETCH(QStringList, extra);
-    const QJsonObject run = runPilot(QStringLiteral("expert"), extra);
+    QTemporaryDir dir;
+    const QString dump = dir.filePath("state.json");
+    const QJsonObject run = runPilot(QStringLiteral("expert"), extra + QStringList{"--dump-state", dump});
     const QJsonObject m = run.value("metrics").toObject();
     QVERIFY2(m.value("stitches").toInt() >= 3, qPrintable(QString("%1 stitches").arg(m.value("stitches").toInt())));
     for (double e : numbers(m, "entry_angle_error_deg")) QVERIFY2(e < 10.0, qPrintable(QString("entry %1 deg").arg(e)));
@@ -215,6 +254,20 @@ void TstAnastomosis::expertStitchesPerpendicularAtTheBite()
     QVERIFY2(m.value("max_tissue_strain").toDouble() < 0.3, qPrintable(QString("max strain %1").arg(m.value("max_tissue_strain").toDouble())));
     QVERIFY(run.value("valid").toBool());
     checkAgainstEvents(run);
+    // The end gap at each stitch, against the dumped geometry (within 0.01 mm).
+    const std::vector<double> gaps = numbers(m, "end_gap_mm"), where = numbers(m, "stitch_position_deg");
+    QCOMPARE(gaps.size(), where.size());
+    const std::vector<double> fromDump = endGapsFromDump(run, dump, where);
+    for (std::size_t k = 0; k < gaps.size(); ++k) {
+        qInfo("stitch %d at %.1f deg: end gap %.4f mm (dump %.4f)", int(k), where[k], gaps[k], fromDump[k]);
+        QVERIFY2(std::abs(gaps[k] - fromDump[k]) < 0.01,
+                 qPrintable(QString("stitch %1: end gap %2 mm, dump %3").arg(k).arg(gaps[k]).arg(fromDump[k])));
+    }
+    // Drawn together: closed to under one wall thickness (0.125 mm) at every stitch.
+    double widest = 0.0;
+    for (double g : gaps) widest = std::max(widest, g);
+    QEXPECT_FAIL("", "the ends are not drawn together: no knot is tied (issue 7; docs/suture.md, Knot tying)", Continue);
+    QVERIFY2(widest < 0.125, qPrintable(QString("widest end gap %1 mm").arg(widest)));
 }
 
 void TstAnastomosis::eachNoviceIsFlaggedByItsMetric_data()

@@ -7,6 +7,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -77,6 +78,7 @@ private slots:
     void backWallCatchIsFlagged();
     void partialBiteIsNoPass();
     void evenStitchesHaveEvenSpacing();
+    void rimNodeIsOnTheOuterCutEdge();
 
 private:
     StitchLog freshLog() const;
@@ -201,6 +203,42 @@ void TstStitchLog::evenStitchesHaveEvenSpacing()
     // The mesh's faces sit within half a face (7.5 deg) of the angle asked for.
     QVERIFY(std::abs(spacing[0] - std::numbers::pi / 3 * 0.5) < 0.07);
     QVERIFY(std::get<double>(metric(m, "spacing_unevenness").value) < 0.15);
+}
+
+// The node where a stitch's end gap is measured: on the cut end's ring, in the
+// outer layer, at the stitch's position round the circumference (nearest of
+// the 24 nodes of a ring, so within half their 15 degree spacing), on either
+// vessel; and the gap set for a stitch comes out as end_gap_mm.
+void TstStitchLog::rimNodeIsOnTheOuterCutEdge()
+{
+    const StitchLog log = freshLog();
+    double outerA = 0.0;
+    for (const Vec3& p : a_.mesh.restPositions) outerA = std::max(outerA, std::hypot(p.y(), p.z()));
+    for (const double deg : {0.0, 20.0, 90.0, 179.0, -135.0}) {
+        const double along = deg * std::numbers::pi / 180.0 * 0.5;
+        for (int v = 0; v < 2; ++v) {
+            const int n = log.rimNode(v, along);
+            QVERIFY(n >= 0);
+            const Vec3 p = (v == 0 ? a_ : b_).mesh.restPositions[n];
+            QVERIFY2(std::abs(p.x() - (v == 0 ? -0.1 : 0.1)) < 1e-9, qPrintable(QString("vessel %1 node x %2").arg(v).arg(p.x())));
+            QVERIFY(std::abs(std::hypot(p.y(), p.z()) - outerA) < 1e-9);
+            const double off = std::abs(std::remainder(angleOfCentroid(p) - deg, 360.0));
+            QVERIFY2(off <= 7.5 + 1e-9, qPrintable(QString("vessel %1 at %2 deg: node at %3 deg").arg(v).arg(deg).arg(angleOfCentroid(p))));
+        }
+    }
+    // A complete stitch with a gap set reports it.
+    StitchLog done = freshLog();
+    const Face aOut = faceNear(a_.mesh, SurfaceTag::Outer, -0.1, 1, 0.3, 20);
+    const Face aIn = faceNear(a_.mesh, SurfaceTag::Lumen, -0.1, 1, 0.25, 20);
+    const Face bIn = faceNear(b_.mesh, SurfaceTag::Lumen, 0.1, -1, 0.25, 22);
+    const Face bOut = faceNear(b_.mesh, SurfaceTag::Outer, 0.1, -1, 0.4, 22);
+    std::vector<SimEvent> derived;
+    done.observe(crossing(1.0, true, "vessel_a", "outer", aOut, 0.0), derived);
+    done.observe(crossing(1.1, false, "vessel_a", "lumen", aIn, 0.0), derived);
+    done.observe(crossing(1.5, true, "vessel_b", "lumen", bIn, 0.0), derived);
+    done.observe(crossing(1.7, false, "vessel_b", "outer", bOut, 0.0), derived);
+    done.setEndGap(0, 0.042);
+    QCOMPARE(numbers(done.values(2.0), "end_gap_mm"), std::vector<double>{0.042});
 }
 
 QTEST_GUILESS_MAIN(TstStitchLog)

@@ -139,6 +139,40 @@ void StitchLog::setKnot(int stitch, const std::string& label, int throws, double
     }
 }
 
+void StitchLog::setEndGap(int stitch, double gap_mm)
+{
+    int k = 0;
+    for (Stitch& st : stitches_)
+        if (st.complete && k++ == stitch) st.endGap_mm = gap_mm;
+}
+
+int StitchLog::rimNode(int vessel, double along_mm) const
+{
+    const StitchVessel& v = vessels_[vessel];
+    const auto& rest = v.mesh->restPositions;
+    // The cut end: the nodes nearest the cut plane; of those the outer layer
+    // (farthest from the axis; on a sheet, the upper face).
+    auto outward = [&](const Vec3& p) {
+        if (v.flat) return p.z();
+        const Vec3 r = p - v.cutCentre_mm;
+        return (r - r.dot(v.axis) * v.axis).norm();
+    };
+    double nearCut = 1e300, outer = -1e300;
+    for (const Vec3& p : rest) nearCut = std::min(nearCut, biteOf(vessel, p));
+    const double tol = 1e-6 * (1.0 + v.outerRadius_mm);
+    for (const Vec3& p : rest)
+        if (biteOf(vessel, p) < nearCut + tol) outer = std::max(outer, outward(p));
+    int best = -1;
+    double bestDist = 1e300;
+    for (int i = 0; i < static_cast<int>(rest.size()); ++i) {
+        if (biteOf(vessel, rest[i]) >= nearCut + tol || outward(rest[i]) < outer - tol) continue;
+        double d = std::abs(alongOf(vessel, rest[i]) - along_mm);
+        if (!v.flat) d = std::min(d, 2.0 * std::numbers::pi * vessels_.front().outerRadius_mm - d);  // round the circle
+        if (d < bestDist) bestDist = d, best = i;
+    }
+    return best;
+}
+
 int StitchLog::completeCount() const
 {
     return static_cast<int>(std::count_if(stitches_.begin(), stitches_.end(), [](const Stitch& s) { return s.complete; }));
@@ -146,7 +180,7 @@ int StitchLog::completeCount() const
 
 std::vector<MetricValue> StitchLog::values(double endTime_s) const
 {
-    std::vector<double> entry, exit, bite, bite2, symmetry, position, along, loops, perStitch, throws;
+    std::vector<double> entry, exit, bite, bite2, symmetry, position, along, loops, perStitch, throws, gaps;
     std::vector<std::string> knots;
     std::vector<const Stitch*> done;
     for (const Stitch& st : stitches_)
@@ -163,6 +197,7 @@ std::vector<MetricValue> StitchLog::values(double endTime_s) const
         knots.push_back(st.knot);
         throws.push_back(st.knotThrows);
         loops.push_back(st.knotLoop_mm);
+        gaps.push_back(st.endGap_mm);
         // A stitch lasts until the next one starts (its knot and any cutting belong to it).
         const double end = k + 1 < done.size() ? done[k + 1]->start_s : endTime_s;
         perStitch.push_back(end - st.start_s);
@@ -202,6 +237,7 @@ std::vector<MetricValue> StitchLog::values(double endTime_s) const
         {"knots", "", knots},
         {"knot_throws", "count", throws},
         {"knot_loop_mm", "mm", loops},
+        {"end_gap_mm", "mm", gaps},
         {"time_per_stitch_s", "s", perStitch},
     };
 }

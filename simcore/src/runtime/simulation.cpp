@@ -72,7 +72,7 @@ struct Simulation::Impl {
     std::array<std::vector<RenderPart>, kInstrumentCount> parts;
 
     void onBoundary(const StepContext& ctx);
-    StitchLog stitchesWithKnots() const;
+    StitchLog stitchesMeasured() const;
     void snapshot(RenderSnapshot& s, const StepContext& ctx) const;
     std::string instrumentOf(Instrument hand) const
     {
@@ -244,7 +244,7 @@ std::vector<std::string> Simulation::stageNames() const
 }
 
 const std::vector<SimEvent>& Simulation::events() const { return d->events; }
-StitchLog Simulation::Impl::stitchesWithKnots() const
+StitchLog Simulation::Impl::stitchesMeasured() const
 {
     StitchLog log = stitches;
     if (!suture || !tissue) return log;
@@ -253,7 +253,15 @@ StitchLog Simulation::Impl::stitchesWithKnots() const
     for (const Stitch& st : stitches.stitches()) {
         if (!st.complete) continue;
         const KnotResult r = stitchKnot(st, pierces, suture->suture(), *tissue, ThreadWatchDef{}.knotReach_mm);
-        log.setKnot(k++, r.label, r.throws, r.loopLength_mm);
+        log.setKnot(k, r.label, r.throws, r.loopLength_mm);
+        // How far apart the two cut ends are where this stitch joins them.
+        const TissueOutput& t = tissue->output().latest();
+        const int va = stitches.vesselIndex(st.passes.front().vessel), vb = stitches.vesselIndex(st.passes.back().vessel);
+        if (va >= 0 && vb >= 0) {
+            const int na = stitches.rimNode(va, st.passes.front().along_mm), nb = stitches.rimNode(vb, st.passes.front().along_mm);
+            if (na >= 0 && nb >= 0) log.setEndGap(k, (t.positions[va][na] - t.positions[vb][nb]).norm());
+        }
+        ++k;
     }
     return log;
 }
@@ -261,7 +269,7 @@ StitchLog Simulation::Impl::stitchesWithKnots() const
 std::vector<MetricValue> Simulation::metrics() const
 {
     std::vector<MetricValue> all = d->metrics.values();
-    for (MetricValue& m : d->stitchesWithKnots().values(d->time_s)) all.push_back(std::move(m));
+    for (MetricValue& m : d->stitchesMeasured().values(d->time_s)) all.push_back(std::move(m));
     return all;
 }
 

@@ -56,6 +56,9 @@ struct Stitch {
     std::string knot = "none";
     int knotThrows = 0;
     double knotLoop_mm = 0.0;
+    // Filled at the end of the run: distance between the two vessels' cut-end
+    // outer rims at the stitch's position (how far the ends are drawn together).
+    double endGap_mm = 0.0;
 
     double firstBite_mm() const { return passes.empty() ? 0.0 : passes.front().bite_mm; }
     double secondBite_mm() const { return passes.empty() ? 0.0 : passes.back().bite_mm; }
@@ -70,6 +73,10 @@ public:
     // back_wall_catch, stitch_complete) are appended to derived.
     void observe(const SimEvent& e, std::vector<SimEvent>& derived);
     void setKnot(int stitch, const std::string& label, int throws, double loop_mm);
+    void setEndGap(int stitch, double gap_mm);
+    // The rest mesh's node on the cut end's outer rim nearest a position along
+    // the cut edge (alongOf's measure): where the two ends of a stitch meet.
+    int rimNode(int vessel, double along_mm) const;
 
     const std::vector<Stitch>& stitches() const { return stitches_; }  // the last may be incomplete
     int completeCount() const;
