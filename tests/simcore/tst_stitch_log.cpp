@@ -82,6 +82,8 @@ private slots:
 
 private:
     StitchLog freshLog() const;
+    // One complete stitch at `angle`, 0.3 mm bites, its four crossings 0.1 s apart after t.
+    void observeStitch(StitchLog& log, double& t, double angle, std::vector<SimEvent>& derived) const;
     BuiltVessel a_, b_;
     VesselDef defA_, defB_;
 };
@@ -104,6 +106,14 @@ StitchLog TstStitchLog::freshLog() const
 {
     return StitchLog({{"vessel_a", &a_.mesh, Vec3(-0.1, 0, 0), Vec3(1, 0, 0), 0.5, 0.125},
                       {"vessel_b", &b_.mesh, Vec3(0.1, 0, 0), Vec3(-1, 0, 0), 0.5, 0.125}});
+}
+
+void TstStitchLog::observeStitch(StitchLog& log, double& t, double angle, std::vector<SimEvent>& derived) const
+{
+    log.observe(crossing(t += 1, true, "vessel_a", "outer", faceNear(a_.mesh, SurfaceTag::Outer, -0.1, 1, 0.3, angle), 1), derived);
+    log.observe(crossing(t += 0.1, false, "vessel_a", "lumen", faceNear(a_.mesh, SurfaceTag::Lumen, -0.1, 1, 0.3, angle), 1), derived);
+    log.observe(crossing(t += 0.1, true, "vessel_b", "lumen", faceNear(b_.mesh, SurfaceTag::Lumen, 0.1, -1, 0.3, angle), 1), derived);
+    log.observe(crossing(t += 0.1, false, "vessel_b", "outer", faceNear(b_.mesh, SurfaceTag::Outer, 0.1, -1, 0.3, angle), 1), derived);
 }
 
 void TstStitchLog::completeStitchMeasuresBothBites()
@@ -185,12 +195,8 @@ void TstStitchLog::evenStitchesHaveEvenSpacing()
     std::vector<double> positions;
     double t = 0;
     for (double angle : {60.0, -60.0, 0.0}) {
-        const Face aOut = faceNear(a_.mesh, SurfaceTag::Outer, -0.1, 1, 0.3, angle);
-        positions.push_back(angleOfCentroid(aOut.centroid));
-        log.observe(crossing(t += 1, true, "vessel_a", "outer", aOut, 1), derived);
-        log.observe(crossing(t += 0.1, false, "vessel_a", "lumen", faceNear(a_.mesh, SurfaceTag::Lumen, -0.1, 1, 0.3, angle), 1), derived);
-        log.observe(crossing(t += 0.1, true, "vessel_b", "lumen", faceNear(b_.mesh, SurfaceTag::Lumen, 0.1, -1, 0.3, angle), 1), derived);
-        log.observe(crossing(t += 0.1, false, "vessel_b", "outer", faceNear(b_.mesh, SurfaceTag::Outer, 0.1, -1, 0.3, angle), 1), derived);
+        positions.push_back(angleOfCentroid(faceNear(a_.mesh, SurfaceTag::Outer, -0.1, 1, 0.3, angle).centroid));
+        observeStitch(log, t, angle, derived);
     }
     const auto m = log.values(t + 1);
     QCOMPARE(std::get<std::int64_t>(metric(m, "stitches").value), std::int64_t(3));
@@ -228,15 +234,9 @@ void TstStitchLog::rimNodeIsOnTheOuterCutEdge()
     }
     // A complete stitch with a gap set reports it.
     StitchLog done = freshLog();
-    const Face aOut = faceNear(a_.mesh, SurfaceTag::Outer, -0.1, 1, 0.3, 20);
-    const Face aIn = faceNear(a_.mesh, SurfaceTag::Lumen, -0.1, 1, 0.25, 20);
-    const Face bIn = faceNear(b_.mesh, SurfaceTag::Lumen, 0.1, -1, 0.25, 22);
-    const Face bOut = faceNear(b_.mesh, SurfaceTag::Outer, 0.1, -1, 0.4, 22);
     std::vector<SimEvent> derived;
-    done.observe(crossing(1.0, true, "vessel_a", "outer", aOut, 0.0), derived);
-    done.observe(crossing(1.1, false, "vessel_a", "lumen", aIn, 0.0), derived);
-    done.observe(crossing(1.5, true, "vessel_b", "lumen", bIn, 0.0), derived);
-    done.observe(crossing(1.7, false, "vessel_b", "outer", bOut, 0.0), derived);
+    double t = 0;
+    observeStitch(done, t, 20, derived);
     done.setEndGap(0, 0.042);
     QCOMPARE(numbers(done.values(2.0), "end_gap_mm"), std::vector<double>{0.042});
 }
