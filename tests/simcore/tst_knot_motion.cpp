@@ -61,7 +61,7 @@ Knobs knobs(const char* set = nullptr)
 
 // The part of the knot diagnostics that does not depend on where the ends
 // lie: each end continued 50 mm along each of 26 directions.
-int trefoilClosures(const std::vector<Vec3>& core, long long det)
+int closuresOfDeterminant(const std::vector<Vec3>& core, long long det)
 {
     std::vector<Vec3> dirs;
     for (int a = -1; a <= 1; ++a)
@@ -90,7 +90,6 @@ Vec3 turnAtRate(const Vec3& a, const Vec3& b, double f)
     return (Quat::Identity().slerp(f, Quat::FromTwoVectors(a, b)) * a).normalized();
 }
 
-
 struct TieOutcome {
     double maxEdgeError = 0;              // over every step, relative
     std::map<std::string, int> views;     // "label throws handedness" over 200 random views
@@ -106,9 +105,9 @@ TieOutcome tie(Knobs P)
     def.sinkSpeed_mm_per_s = P["sink"];
     const double r = 0.5 * def.diameter_mm;
     const double a = 0.45;
-    // The stitch takes what the long and the short strand leave: a U under the floor.
     const Vec3 L(a, 0, 0), S(-a, 0, 0);
     const double my = P["mirror"] > 0 ? -1.0 : 1.0;  // the whole motion mirrored in y
+    // The stitch takes what the long and the short strand leave: a U under the floor.
     const double depth = 0.5 * (def.length_mm - P["long"] - P["short"] - 2 * a);
     Suture s(def, Vec3(a + P["long"], 0, r), Vec3(-1, 0, 0), Vec3(0, my, 0));
     const int first = s.needleEdgeCount(0);
@@ -183,7 +182,7 @@ TieOutcome tie(Knobs P)
                     for (int j = iS; j <= iShort; ++j)
                         if ((x[i] - x[j]).norm() < minD) minD = (x[i] - x[j]).norm(), mi = i, mj = j;
                 std::printf("   t=%.3f closures %d, strands closest %.3f mm at nodes %d (%.2f %.2f %.2f) / %d\n", t,
-                            trefoilClosures(std::vector<Vec3>(x.begin() + first, x.end()), 3), minD, mi, x[mi].x(), x[mi].y(), x[mi].z(), mj);
+                            closuresOfDeterminant(std::vector<Vec3>(x.begin() + first, x.end()), 3), minD, mi, x[mi].x(), x[mi].y(), x[mi].z(), mj);
             }
         }
     };
@@ -193,7 +192,7 @@ TieOutcome tie(Knobs P)
         std::vector<Vec3> core(x.begin() + first, x.begin() + iShort + 1);
         const KnotResult k = recogniseKnot(x, Vec3(0.3, 0.2, 1.0));
         std::printf("[%s] t=%.2f core closures det3 %d det5 %d det9 %d, whole det %lld %s throws %d loop %.2f, edge %.1e, strain %.1e\n", what, t,
-                    trefoilClosures(core, 3), trefoilClosures(core, 5), trefoilClosures(core, 9), k.determinant, k.label.c_str(), k.throws,
+                    closuresOfDeterminant(core, 3), closuresOfDeterminant(core, 5), closuresOfDeterminant(core, 9), k.determinant, k.label.c_str(), k.throws,
                     k.loopLength_mm, maxEdge, s.maxEdgeStrain());
     };
     for (int k = 0; k < 100; ++k) stepTo();
@@ -287,7 +286,7 @@ TieOutcome tie(Knobs P)
     const auto& x = s.positions(0);
     TieOutcome out;
     out.maxEdgeError = maxEdge;
-    out.trefoilClosures = trefoilClosures(std::vector<Vec3>(x.begin() + first, x.end()), 3);
+    out.trefoilClosures = closuresOfDeterminant(std::vector<Vec3>(x.begin() + first, x.end()), 3);
     std::mt19937_64 rng(7);
     std::normal_distribution<double> g(0.0, 1.0);
     for (int k = 0; k < 200; ++k) {

@@ -249,13 +249,13 @@ StitchLog Simulation::Impl::stitchesMeasured() const
     StitchLog log = stitches;
     if (!suture || !tissue) return log;
     const std::vector<SutureStage::Pierce> pierces = suture->pierces();
+    const TissueOutput& t = tissue->output().latest();
     int k = 0;
     for (const Stitch& st : stitches.stitches()) {
         if (!st.complete) continue;
         const KnotResult r = stitchKnot(st, pierces, suture->suture(), *tissue, ThreadWatchDef{}.knotReach_mm);
         log.setKnot(k, r.label, r.throws, r.loopLength_mm);
         // How far apart the two cut ends are where this stitch joins them.
-        const TissueOutput& t = tissue->output().latest();
         const int va = stitches.vesselIndex(st.passes.front().vessel), vb = stitches.vesselIndex(st.passes.back().vessel);
         if (va >= 0 && vb >= 0) {
             const int na = stitches.rimNode(va, st.passes.front().along_mm), nb = stitches.rimNode(vb, st.passes.front().along_mm);
