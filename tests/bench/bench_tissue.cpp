@@ -389,7 +389,7 @@ int run(const BenchArgs& args)
             err << "tissue: " << sc.nodes() << " nodes, delta " << delta << " R: references..." << Qt::endl;
             const References refs = computeReferences(sc, cacheDir);
             refInfo.append(QJsonObject{{"nodes", sc.nodes()}, {"delta", delta}, {"worst_relative_residual", refs.worstResidual},
-                                       {"cached", refs.fromCache}, {"seconds", refs.seconds}});
+                                       {"saddle_escapes", refs.escapes}, {"cached", refs.fromCache}, {"seconds", refs.seconds}});
             if (!pcg) {
                 const auto t0 = Clock::now();
                 pcg = std::make_unique<simcore::PcgNewtonSolver>(sc.vessel.mesh, kGravity);

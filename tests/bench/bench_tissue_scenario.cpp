@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace microsim::bench::tissue {
@@ -75,13 +76,29 @@ namespace {
 QString cacheKey(const Scenario& sc)
 {
     const auto& d = sc.def;
-    const QString text = QStringLiteral("v2 %1 %2 %3 %4 %5 %6 %7 %8 %9 %10 %11")
+    const QString text = QStringLiteral("v3 %1 %2 %3 %4 %5 %6 %7 %8 %9 %10 %11")
                              .arg(d.outerRadius_mm, 0, 'g', 17).arg(d.wallThickness_mm, 0, 'g', 17)
                              .arg(d.length_mm, 0, 'g', 17).arg(d.rings).arg(d.nodesPerRing)
                              .arg(d.youngsModulus_MPa, 0, 'g', 17).arg(d.stiffening, 0, 'g', 17)
                              .arg(sc.delta_mm, 0, 'g', 17).arg(sc.frames).arg(sc.secondGrabFrame)
                              .arg(d.density_g_per_mm3, 0, 'g', 17);
     return QString::fromLatin1(QCryptographicHash::hash(text.toUtf8(), QCryptographicHash::Sha1).toHex().left(16));
+}
+
+
+bool readFrames(QFile& f, Frames& frames, std::size_t count, qint64 n)
+{
+    frames.assign(count, std::vector<Vec3>(n));
+    for (auto& fr : frames)
+        for (auto& p : fr)
+            if (f.read(reinterpret_cast<char*>(p.data()), 3 * sizeof(double)) != qint64(3 * sizeof(double))) return false;
+    return true;
+}
+
+void writeFrames(QFile& f, const Frames& frames)
+{
+    for (const auto& fr : frames)
+        for (const auto& p : fr) f.write(reinterpret_cast<const char*>(p.data()), 3 * sizeof(double));
 }
 
 }  // namespace
@@ -94,23 +111,27 @@ References computeReferences(const Scenario& sc, const QString& cacheDir)
         : QDir(cacheDir).filePath(QStringLiteral("tissue-ref-%1-%2.bin").arg(n).arg(cacheKey(sc)));
     if (!path.isEmpty()) {
         QFile f(path);
-        if (f.open(QIODevice::ReadOnly) && f.size() == qint64(sizeof(double)) * (1 + n * 3 * sc.frames)) {
+        if (f.open(QIODevice::ReadOnly) && f.size() == qint64(sizeof(double)) * (2 + n * 3 * sc.frames)) {
+            double escapes = 0.0;
             f.read(reinterpret_cast<char*>(&out.worstResidual), sizeof(double));
-            out.frames.assign(sc.frames, std::vector<Vec3>(n));
-            for (auto& fr : out.frames)
-                for (auto& p : fr) f.read(reinterpret_cast<char*>(p.data()), 3 * sizeof(double));
-            out.fromCache = true;
-            return out;
+            f.read(reinterpret_cast<char*>(&escapes), sizeof(double));
+            out.escapes = static_cast<int>(escapes);
+            if (readFrames(f, out.frames, sc.frames, n)) {
+                out.fromCache = true;
+                return out;
+            }
+            out = References();
         }
     }
     QElapsedTimer timer;
     timer.start();
     simcore::NewtonSolver newton(sc.vessel.mesh, kGravity);
-    // Inexact Newton (PCG) brings each frame close, exact Newton (direct) finishes
-    // it: the reference is defined by its residual, not by the solver that got there.
-    // Multigrid-preconditioned CG with a tight tolerance usually reaches 1e-10 alone,
-    // at a fraction of a sparse factorisation per iteration (10k nodes: minutes instead
-    // of the quarter hour exact Newton alone took); exact Newton finishes what it leaves.
+    // Inexact Newton (PCG) brings each frame close and exact Newton (direct) finishes it
+    // as a stable equilibrium: the reference is defined by its residual and its
+    // stability, not by the solver that got there. Multigrid-preconditioned CG with a
+    // tight tolerance usually reaches 1e-10 alone, at a fraction of a sparse
+    // factorisation per iteration (10k nodes: minutes instead of the quarter hour exact
+    // Newton alone took).
     simcore::PcgNewtonDef pd;
     pd.preconditioner = simcore::PcgPreconditioner::Multigrid;
     pd.cgIterations = 200;
@@ -120,8 +141,20 @@ References computeReferences(const Scenario& sc, const QString& cacheDir)
     for (int f = 1; f <= sc.frames; ++f) {
         sc.apply(s, f);
         start.prepare(s);
-        for (int k = 0; k < 40 && start.model().residual(s).relative() > 1e-10; ++k) start.iterate(s);
-        const double rel = newton.solve(s, 1e-10, 30);
+        // Only while it descends: its residual line search may climb towards a saddle.
+        for (int k = 0; k < 40 && start.model().residual(s).relative() > 1e-10; ++k) {
+            const std::vector<Vec3> before = s.positions;
+            const double e0 = start.model().potentialEnergy(before, s.broken);
+            start.iterate(s);
+            if (start.model().potentialEnergy(s.positions, s.broken) > e0) {
+                s.positions = before;
+                break;
+            }
+        }
+        const double rel = newton.solveStable(s, 1e-10, 30);
+        out.escapes += newton.escapes();
+        std::fprintf(stderr, "reference frame %2d: relative residual %.2g, %d saddle escapes, %d negative pivots\n", f, rel,
+                     newton.escapes(), newton.negativePivots(s));
         out.worstResidual = std::max(out.worstResidual, rel);
         out.frames.push_back(s.positions);
     }
@@ -130,9 +163,10 @@ References computeReferences(const Scenario& sc, const QString& cacheDir)
         QDir().mkpath(cacheDir);
         QFile f(path);
         if (f.open(QIODevice::WriteOnly)) {
+            const double escapes = out.escapes;
             f.write(reinterpret_cast<const char*>(&out.worstResidual), sizeof(double));
-            for (const auto& fr : out.frames)
-                for (const auto& p : fr) f.write(reinterpret_cast<const char*>(p.data()), 3 * sizeof(double));
+            f.write(reinterpret_cast<const char*>(&escapes), sizeof(double));
+            writeFrames(f, out.frames);
         }
     }
     return out;

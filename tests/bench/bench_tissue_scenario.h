@@ -30,15 +30,20 @@ struct Scenario {
     double error(const simcore::MassSpringState& s, const std::vector<simcore::Vec3>& ref) const;
 };
 
+using Frames = std::vector<std::vector<simcore::Vec3>>;
+
 struct References {
-    std::vector<std::vector<simcore::Vec3>> frames;  // [frame - 1][node]
+    Frames frames;  // [frame - 1][node]
     double worstResidual = 0.0;                      // relative, over the frames
+    int escapes = 0;                                 // saddle points the path left
     bool fromCache = false;
     double seconds = 0.0;                            // computing time (0 when cached)
 };
 
-// Converged equilibrium of every frame, following the path from the rest shape:
-// Newton with a direct sparse factorisation to a relative residual of 1e-10.
+// Converged stable equilibrium of every frame, following the path from the rest
+// shape: Newton with a direct sparse factorisation to a relative residual of 1e-10,
+// descending only and leaving any saddle point it comes to
+// (NewtonSolver::solveStable), so that every frame is a local energy minimum.
 // Cached in cacheDir (empty: no cache) under a key of the scene's parameters.
 References computeReferences(const Scenario& sc, const QString& cacheDir);
 

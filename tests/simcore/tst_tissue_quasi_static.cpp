@@ -90,6 +90,7 @@ private slots:
     void exactTangentMatchesReference();
     void cgStepUnitsSplitNewtonIterations();
     void stepTearsOverstretchedLinks();
+    void stableSolveLeavesASaddle();
 };
 
 void TstTissueQuasiStatic::hangingChain_data()
@@ -438,6 +439,36 @@ void TstTissueQuasiStatic::stepTearsOverstretchedLinks()
     for (const auto& e : pcg.events()) tears += e.kind == TissueEvent::Kind::Tear;
     QVERIFY(tears >= 1);
     QVERIFY(std::find(s.broken.begin(), s.broken.end(), 1) != s.broken.end());
+}
+
+// Two links of 0.5 mm between a fixed node and one held 0.8 mm below it, the middle
+// node on the line: an equilibrium (no force at all by symmetry), but a saddle, since
+// each compressed link pushes the node sideways once it leaves the line. The stable
+// equilibria are the buckled ones, both links at rest length, 0.3 mm off the line.
+void TstTissueQuasiStatic::stableSolveLeavesASaddle()
+{
+    const MassSpringTemplate t = tissue_test::hangingChain(2, 1e-3, 1000.0, 0.5);
+    MassSpringState saddle = restState(t);
+    saddle.held[2] = 1;
+    saddle.positions[2].z() = -0.8;
+    saddle.positions[1].z() = -0.4;
+    NewtonSolver newton(t, Vec3::Zero());
+    MassSpringState plain = saddle;
+    QCOMPARE(newton.solve(plain, 1e-10, 50), 0.0);
+    QVERIFY(plain.positions == saddle.positions);
+    QCOMPARE(newton.negativePivots(plain), 2);  // both directions across the line
+
+    MassSpringState s = saddle;
+    const double rel = newton.solveStable(s, 1e-10, 50);
+    const Vec3 p = s.positions[1];
+    const double off = std::hypot(p.x(), p.y());
+    qInfo("escapes %d, node %.12f %.12f %.12f, residual %.2g", newton.escapes(), p.x(), p.y(), p.z(), rel);
+    QVERIFY(rel <= 1e-10);
+    QCOMPARE(newton.escapes(), 1);
+    QVERIFY2(std::abs(off - 0.3) < 1e-9, qPrintable(QString("off the line by %1 mm").arg(off)));
+    QVERIFY(std::abs(p.z() + 0.4) < 1e-9);
+    const double e = newton.model().potentialEnergy(s.positions, s.broken);
+    QVERIFY2(e < 1e-15, qPrintable(QString("energy %1 nJ, 10 nJ at the saddle").arg(e)));
 }
 
 QTEST_GUILESS_MAIN(TstTissueQuasiStatic)

@@ -50,10 +50,33 @@ public:
     // Iterates until the relative residual is <= tolerance (or maxIterations);
     // returns the relative residual reached.
     double solve(MassSpringState& state, double tolerance, int maxIterations);
+    // Like solve(), but to a stable equilibrium, a local minimum of the potential
+    // energy. solve() accepts a step that lowers the residual alone, so near a buckling
+    // wall it can converge to a saddle point, which no physical (energy-losing) process
+    // comes to rest on. Here a step must lower the energy, up to its round-off; a
+    // point whose exact stiffness has negative pivots (converged or where the descent
+    // stalled) is left along its most negative direction, to the side the state it
+    // started from lay on (else the side that lowers the energy more), and the descent
+    // starts again; at most maxEscapes rounds. Returns the relative residual reached.
+    double solveStable(MassSpringState& state, double tolerance, int maxIterations, int maxEscapes = 8);
+    // Negative pivots of the exact stiffness's LDLT on the free nodes: by Sylvester's
+    // law of inertia the number of unstable directions at this state (0 at a strict
+    // minimum). Escapes made by the last solveStable().
+    int negativePivots(const MassSpringState& state);
+    int escapes() const { return escapes_; }
 
 private:
     struct Factor;  // symbolic analysis reused while the free set and links stay the same
+    // Factorises the exact stiffness at state into factor_ (dof filled); false when
+    // there is nothing free or the factorisation failed.
+    bool factorExact(const MassSpringState& state, std::vector<int>& dof, int& n);
+    // Moves state along the exact stiffness's most negative pivot direction, to the
+    // side the descent's start lay on (else the one that lowers the energy more), to
+    // the lowest energy found; false when that side does not lower it.
+    bool escapeSaddle(MassSpringState& state, const std::vector<Vec3>& start);
     std::unique_ptr<Factor> factor_;
+    bool descentOnly_ = false;
+    int escapes_ = 0;
 };
 
 // The solvers by name: "relaxation", "newton-pcg" (default), "newton-direct".
