@@ -85,7 +85,6 @@ QString cacheKey(const Scenario& sc)
     return QString::fromLatin1(QCryptographicHash::hash(text.toUtf8(), QCryptographicHash::Sha1).toHex().left(16));
 }
 
-
 bool readFrames(QFile& f, Frames& frames, std::size_t count, qint64 n)
 {
     frames.assign(count, std::vector<Vec3>(n));
@@ -154,7 +153,7 @@ References computeReferences(const Scenario& sc, const QString& cacheDir)
         const double rel = newton.solveStable(s, 1e-10, 30);
         out.escapes += newton.escapes();
         std::fprintf(stderr, "reference frame %2d: relative residual %.2g, %d saddle escapes, %d negative pivots\n", f, rel,
-                     newton.escapes(), newton.negativePivots(s));
+                     newton.escapes(), newton.pivotsLeft());
         out.worstResidual = std::max(out.worstResidual, rel);
         out.frames.push_back(s.positions);
     }

@@ -199,15 +199,17 @@ double NewtonSolver::solveStable(MassSpringState& s, double tolerance, int maxIt
     double rel = solve(s, tolerance, maxIterations);
     // A descent near a saddle crawls (the projected tangent there is nearly singular
     // along the unstable direction): leave it whether or not it converged.
+    int pivots = negativePivots(s);
     for (int round = 0; round < maxEscapes; ++round) {
-        const bool unstable = negativePivots(s) > 0;
-        if (!unstable && rel <= tolerance) break;
-        if (unstable) {
+        if (pivots <= 0 && rel <= tolerance) break;
+        if (pivots > 0) {
             if (!escapeSaddle(s, start)) break;
             ++escapes_;
         }
         rel = solve(s, tolerance, maxIterations);
+        pivots = negativePivots(s);
     }
+    pivotsLeft_ = pivots;
     return rel;
 }
 

@@ -61,9 +61,11 @@ public:
     double solveStable(MassSpringState& state, double tolerance, int maxIterations, int maxEscapes = 8);
     // Negative pivots of the exact stiffness's LDLT on the free nodes: by Sylvester's
     // law of inertia the number of unstable directions at this state (0 at a strict
-    // minimum). Escapes made by the last solveStable().
+    // minimum). Escapes made by the last solveStable(), and the negative pivots at the
+    // state it returned (-1: the factorisation failed).
     int negativePivots(const MassSpringState& state);
     int escapes() const { return escapes_; }
+    int pivotsLeft() const { return pivotsLeft_; }
 
 private:
     struct Factor;  // symbolic analysis reused while the free set and links stay the same
@@ -77,6 +79,7 @@ private:
     std::unique_ptr<Factor> factor_;
     bool descentOnly_ = false;
     int escapes_ = 0;
+    int pivotsLeft_ = 0;
 };
 
 // The solvers by name: "relaxation", "newton-pcg" (default), "newton-direct".
