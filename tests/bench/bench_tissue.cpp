@@ -44,6 +44,7 @@ double msSince(Clock::time_point t) { return std::chrono::duration<double, std::
 
 struct Tracking {
     double meanError = 0, worstError = 0, meanResidual = 0, meanFrameMs = 0, worstFrameMs = 0, meanIterations = 0;
+    double meanCoarse = 0;  // newton-pcg: coarse corrections per frame (counted in meanIterations too)
 };
 
 double median(std::vector<double> v)
@@ -55,24 +56,37 @@ double median(std::vector<double> v)
 // Cost of one work unit: median of 5 on the first frame, measured before tracking
 // so that one slow sample (a shared machine) cannot starve a whole run. Each sample
 // starts the frame afresh and times its first unit ([0]: for CG-step units the one
-// that opens a Newton iteration, as every frame's first does) and its second ([1]: for
-// CG-step units one that continues the iteration; otherwise a second whole iteration).
-std::array<double, 2> unitCost(const Scenario& sc, simcore::QuasiStaticSolver& solver)
+// that opens a Newton iteration, as every frame's first does), its second ([1]: for
+// CG-step units one that continues the iteration; otherwise a second whole iteration)
+// and, for newton-pcg, a coarse correction ([2]).
+enum UnitKind { kOpens, kContinues, kCoarse, kUnitKinds };
+// newton-pcg spends what is left of a frame's budget after its CG units, when that is
+// too little for another, on one coarse correction (PcgNewtonSolver::coarseCorrection).
+bool gCoarse = true;
+
+std::array<double, kUnitKinds> unitCost(const Scenario& sc, simcore::QuasiStaticSolver& solver)
 {
     auto* pcg = dynamic_cast<simcore::PcgNewtonSolver*>(&solver);
-    std::vector<double> c[2];
+    std::vector<double> c[kUnitKinds];
     for (int k = 0; k < 5; ++k) {
         MassSpringState s = simcore::restState(sc.vessel.mesh);
         if (pcg) pcg->resetWarmStart(s);
         sc.apply(s, 1);
         solver.prepare(s);
-        for (auto& v : c) {
+        auto timed = [&](std::vector<double>& v) {
             const auto t0 = Clock::now();
             solver.iterate(s);
             v.push_back(msSince(t0));
+        };
+        timed(c[kOpens]);
+        timed(c[kContinues]);
+        if (pcg && gCoarse) {
+            const auto t0 = Clock::now();
+            pcg->coarseCorrection(s);
+            c[kCoarse].push_back(msSince(t0));
         }
     }
-    return {median(c[0]), median(c[1])};
+    return {median(c[kOpens]), median(c[kContinues]), c[kCoarse].empty() ? 0.0 : median(c[kCoarse])};
 }
 
 // Runs the 30 frames from the rest shape. Each frame: place the grabs, prepare
@@ -83,7 +97,10 @@ bool gFrameLog = false;  // --frame-log: one stderr line per tracked frame
 
 Tracking track(const Scenario& sc, const References& refs, simcore::QuasiStaticSolver& solver, double budgetMs)
 {
-    const std::array<double, 2> calibrated = unitCost(sc, solver);
+    const std::array<double, kUnitKinds> calibrated = unitCost(sc, solver);
+    if (gFrameLog)
+        std::fprintf(stderr, "  unit costs: opens %.3f ms, continues %.3f ms, coarse %.3f ms\n", calibrated[kOpens],
+                     calibrated[kContinues], calibrated[kCoarse]);
     MassSpringState s = simcore::restState(sc.vessel.mesh);
     if (auto* p = dynamic_cast<simcore::PcgNewtonSolver*>(&solver)) {
         p->resetWarmStart(s);
@@ -92,40 +109,54 @@ Tracking track(const Scenario& sc, const References& refs, simcore::QuasiStaticS
     Tracking t;
     // CG-step units come in two kinds of different cost: the one that opens a Newton
     // iteration (linearisation, V-cycle, product) and those that continue it (V-cycle,
-    // product). Each kind has its own running estimate; the calibration seeds both.
+    // product); a frame's coarse correction is a third. Each kind has its own running
+    // estimate; the calibration seeds them.
     auto* pcg = dynamic_cast<simcore::PcgNewtonSolver*>(&solver);
     const bool twoKinds = pcg && pcg->def().workUnit == simcore::PcgWorkUnit::CgStep;
-    std::vector<double> recent[2] = {{calibrated[0]}, {twoKinds ? calibrated[1] : calibrated[0]}};  // [continues]
+    std::vector<double> recent[kUnitKinds] = {{calibrated[kOpens]}, {twoKinds ? calibrated[kContinues] : calibrated[kOpens]},
+                                              {calibrated[kCoarse]}};
     double iterCost = calibrated[0];
     for (int f = 1; f <= sc.frames; ++f) {
         sc.apply(s, f);
         const auto t0 = Clock::now();
         solver.prepare(s);
         const double prepareMs = msSince(t0);
-        int it = 0;
-        for (;;) {
-            // A frame's first unit always opens (the grabs moved).
-            const int kind = twoKinds && it > 0 && pcg->iterationOpen() ? 1 : 0;
-            iterCost = median(recent[kind]);
-            if (msSince(t0) + iterCost > budgetMs) break;
+        int it = 0, coarse = 0;
+        auto timedUnit = [&](int kind, auto&& unit) {
             const auto ti = Clock::now();
-            solver.iterate(s);
+            unit();
             auto& r = recent[kind];
             r.push_back(msSince(ti));
             if (r.size() > 9) r.erase(r.begin() + 1);  // keep the calibration
             ++it;
+        };
+        for (;;) {
+            // A frame's first unit always opens (the grabs moved).
+            const int kind = twoKinds && it > 0 && pcg->iterationOpen() ? kContinues : kOpens;
+            iterCost = median(recent[kind]);
+            if (msSince(t0) + iterCost <= budgetMs) {
+                timedUnit(kind, [&] { solver.iterate(s); });
+                continue;
+            }
+            if (pcg && gCoarse && coarse == 0 && msSince(t0) + median(recent[kCoarse]) <= budgetMs) {
+                timedUnit(kCoarse, [&] { pcg->coarseCorrection(s); });
+                coarse = 1;
+                continue;
+            }
+            break;
         }
         const double frameMs = msSince(t0);
         t.meanFrameMs += frameMs / sc.frames;
         t.worstFrameMs = std::max(t.worstFrameMs, frameMs);
         t.meanIterations += double(it) / sc.frames;
+        t.meanCoarse += double(coarse) / sc.frames;
         const double e = sc.error(s, refs.frames[f - 1]);
         t.meanError += e / sc.frames;
         t.worstError = std::max(t.worstError, e);
         t.meanResidual += solver.model().residual(s).relative() / sc.frames;
         if (gFrameLog)
-            std::fprintf(stderr, "  frame %2d: prepare %.2f ms, %d units (unit %.2f ms), frame %.2f ms, error %.4g\n", f,
-                         prepareMs, it, iterCost, frameMs, e);
+            std::fprintf(stderr, "  frame %2d: prepare %.2f ms, %d units (%d coarse; unit %.2f ms), frame %.2f ms, error %.4g\n", f,
+                         prepareMs, it, coarse, iterCost, frameMs, e);
     }
     return t;
 }
@@ -172,6 +203,19 @@ void probe(const Scenario& sc, const References& refs, simcore::QuasiStaticSolve
         time("setFineBlocks", [&] { mg.setFineBlocks(blocks); });
         time("linkProduct", [&] { simcore::linkProduct(ld, blocks, x, y); });
         time("vcycle", [&] { mg.apply(x, z); });
+        time("coarse", [&] { mg.applyCoarse(x, z); });
+        {
+            const auto ls = mg.levelSizes();
+            const auto nz = mg.levelNonZeros();
+            for (std::size_t l = 0; l < ls.size(); ++l) std::fprintf(stderr, "level %zu: %d nodes, %ld nonzeros\n", l, ls[l], nz[l]);
+        }
+        if (auto* pcg = dynamic_cast<simcore::PcgNewtonSolver*>(&solver)) {
+            MassSpringState cs = st;
+            sc.apply(cs, sc.frames);
+            pcg->resetWarmStart(cs);
+            pcg->prepare(cs);
+            time("coarseCorrection", [&] { pcg->coarseCorrection(cs); });
+        }
         return;
     }
     MassSpringState s = simcore::restState(sc.vessel.mesh);
@@ -332,6 +376,7 @@ int run(const BenchArgs& args)
     // Quick exploration of the default solver's settings: its tracking rows only.
     const bool pcgOnly = a.removeAll(QStringLiteral("--pcg-only")) > 0;
     const bool exactTangent = a.removeAll(QStringLiteral("--exact-tangent")) > 0;
+    gCoarse = a.removeAll(QStringLiteral("--no-coarse")) == 0;
     // The default solver spends a budget in CG-step units (PcgWorkUnit::CgStep): a frame
     // whose budget is smaller than a whole Newton iteration still takes part of one.
     QString workUnit = QStringLiteral("cg");
@@ -359,7 +404,7 @@ int run(const BenchArgs& args)
         }
         else {
             std::fprintf(stderr, "bench tissue: unknown option '%s'\n"
-                                 "usage: microsim-cli bench tissue [--json] [--quick] [--plot FILE.svg] [--cache DIR | --no-cache] [--sizes 1000,3000,...] [--deltas 0.2,1] [--local-sweeps N] [--cg-iterations N] [--preconditioner cholesky|ic|multigrid] [--mg-degree N] [--exact-tangent] [--work-unit iteration|cg] [--pcg-only] [--frame-log] [--probe N [--probe-direct F] [--probe-times]]\n",
+                                 "usage: microsim-cli bench tissue [--json] [--quick] [--plot FILE.svg] [--cache DIR | --no-cache] [--sizes 1000,3000,...] [--deltas 0.2,1] [--local-sweeps N] [--cg-iterations N] [--preconditioner cholesky|ic|multigrid] [--mg-degree N] [--exact-tangent] [--no-coarse] [--work-unit iteration|cg] [--pcg-only] [--frame-log] [--probe N [--probe-direct F] [--probe-times]]\n",
                          qPrintable(a[i]));
             return 2;
         }
@@ -418,7 +463,8 @@ int run(const BenchArgs& args)
                     const Tracking tp = track(sc, refs, *pcgPtr, budget);
                     err << "tissue: " << sc.nodes() << " nodes delta " << delta << " budget " << budget << " ms: newton-pcg mean "
                         << tp.meanError << " worst " << tp.worstError << " iterations/frame " << tp.meanIterations
-                        << " frame ms " << tp.meanFrameMs << " worst frame ms " << tp.worstFrameMs << Qt::endl;
+                        << " (coarse " << tp.meanCoarse << ") frame ms " << tp.meanFrameMs << " worst frame ms " << tp.worstFrameMs
+                        << Qt::endl;
                 }
                 continue;
             }
@@ -466,14 +512,17 @@ int run(const BenchArgs& args)
                                 QJsonObject{{"alpha_scale", tuned[b].alphaScale}, {"alpha_mm_per_uN", relax->alpha()},
                                             {"max_distance_mm", std::isfinite(tuned[b].maxDistance) ? QJsonValue(tuned[b].maxDistance) : QJsonValue()},
                                             {"force_cutoff_uN", tuned[b].cutoff}, {"breadth_first", true}}));
-                rows.append(row(kDefaultSolver, tp, QJsonObject{{"cg_iterations", pcgPtr->def().cgIterations},
+                QJsonObject pcgRow = row(kDefaultSolver, tp, QJsonObject{{"cg_iterations", pcgPtr->def().cgIterations},
                                                                 {"preconditioner", preconditionerName(pcgPtr->effectivePreconditioner())},
                                                                 {"mg_smoother_degree", pcgPtr->def().multigrid.smootherDegree},
                                                                 {"predictor", pcgPtr->def().predictor},
                                                                 {"work_unit", pcgPtr->def().workUnit == simcore::PcgWorkUnit::CgStep ? "cg-step" : "newton-iteration"},
                                                                 {"exact_tangent", pcgPtr->def().exactTangent},
+                                                                {"coarse_correction", gCoarse},
                                                                 {"local_sweeps", pcgPtr->def().localSweeps},
-                                                                {"local_depth", pcgPtr->def().localDepth}}));
+                                                                {"local_depth", pcgPtr->def().localDepth}});
+                pcgRow.insert("coarse_corrections_per_frame", tp.meanCoarse);
+                rows.append(pcgRow);
                 err << "tissue: " << sc.nodes() << " nodes delta " << delta << " budget " << budget << " ms: relaxation "
                     << tr.meanError << ", newton-pcg " << tp.meanError << Qt::endl;
 #ifdef MICROSIM_HAVE_BULLET

@@ -2,7 +2,8 @@
 // it is a symmetric positive definite linear map, conjugate gradients preconditioned by
 // it need far fewer iterations than with block Jacobi at a fixed tolerance, the
 // solution equals the one preconditioned by the exact sparse Cholesky factor, and
-// newton-pcg with it converges to the same grab equilibrium as with the Cholesky one.
+// newton-pcg with it converges to the same grab equilibrium as with the Cholesky one;
+// its coarse-grid correction alone removes a smooth error and lowers the predictor's.
 #include <simcore/definition_error.h>
 #include <simcore/tissue/grid_multigrid.h>
 #include <simcore/tissue/pcg_newton.h>
@@ -114,6 +115,36 @@ void checkSymmetricPositive(const GridMultigrid& mg, const Problem& p, Probe& q)
         if (!p.active[a]) QCOMPARE(q.mu.segment<3>(3 * a).norm(), 0.0);
 }
 
+// A grab of 3 outer nodes by 0.1 mm at mid-length, and its equilibrium: newton-direct
+// converged to a relative residual of 1e-10.
+struct Grab {
+    MassSpringState start, reference;
+    double referenceResidual = 1.0;
+    // Max node distance to the reference, as a fraction of the 0.1 mm grab.
+    double error(const MassSpringState& s) const
+    {
+        double e = 0.0;
+        for (std::size_t i = 0; i < s.positions.size(); ++i)
+            e = std::max(e, (s.positions[i] - reference.positions[i]).norm());
+        return e / 0.1;
+    }
+};
+
+Grab makeGrab(const Problem& p)
+{
+    Grab g;
+    g.start = restState(p.vessel.mesh);
+    for (int k : {0, 1, 29}) {
+        const int a = p.vessel.layout.node(0, 24, k);
+        g.start.held[a] = 1;
+        g.start.positions[a] += Vec3(0, 0, 0.1);
+    }
+    g.reference = g.start;
+    NewtonSolver direct(p.vessel.mesh, kGravity);
+    g.referenceResidual = direct.solve(g.reference, 1e-10, 50);
+    return g;
+}
+
 }  // namespace
 
 class TstTissueMultigrid : public QObject {
@@ -126,6 +157,8 @@ private slots:
     void refusesBadInput();
     void floatingVesselStillPreconditions();
     void fineActiveKeepsHierarchy();
+    void coarseCorrectionIsTheSmoothPart();
+    void coarseCorrectionLowersThePredictorsError();
 };
 
 void TstTissueMultigrid::hierarchy()
@@ -194,21 +227,9 @@ void TstTissueMultigrid::newtonPcgReachesReference()
     // preconditioner, against newton-direct converged to a relative residual of 1e-10.
     const Problem p = makeProblem();
     const auto& mesh = p.vessel.mesh;
-    const auto& L = p.vessel.layout;
-    MassSpringState s0 = restState(mesh);
-    for (int k : {0, 1, 29}) {
-        const int a = L.node(0, 24, k);
-        s0.held[a] = 1;
-        s0.positions[a] += Vec3(0, 0, 0.1);
-    }
-    MassSpringState ref = s0;
-    NewtonSolver direct(mesh, kGravity);
-    QVERIFY(direct.solve(ref, 1e-10, 50) <= 1e-10);
-    auto error = [&](const MassSpringState& s) {
-        double e = 0.0;
-        for (std::size_t i = 0; i < mesh.nodeCount(); ++i) e = std::max(e, (s.positions[i] - ref.positions[i]).norm());
-        return e / 0.1;
-    };
+    const Grab g = makeGrab(p);
+    const MassSpringState& s0 = g.start;
+    QVERIFY(g.referenceResidual <= 1e-10);
     double errs[3];
     for (int c = 0; c < 3; ++c) {
         PcgNewtonDef def;
@@ -220,7 +241,7 @@ void TstTissueMultigrid::newtonPcgReachesReference()
         QCOMPARE(solver.effectivePreconditioner(), def.preconditioner);
         MassSpringState s = s0;
         solver.step(s, 25);
-        errs[c] = error(s);
+        errs[c] = g.error(s);
     }
     qInfo("after 25 Newton iterations: Cholesky %.2e, multigrid %.2e, multigrid keeping its hierarchy %.2e of delta",
           errs[0], errs[1], errs[2]);
@@ -316,6 +337,89 @@ void TstTissueMultigrid::fineActiveKeepsHierarchy()
     QVERIFY2(err < 1e-7, qPrintable(QString("error %1").arg(err)));
     // Three held nodes: the kept hierarchy costs at most a few more iterations.
     QVERIFY2(nk <= 2 * nr, qPrintable(QString("kept %1 vs rebuilt %2").arg(nk).arg(nr)));
+}
+
+void TstTissueMultigrid::coarseCorrectionIsTheSmoothPart()
+{
+    const Problem p = makeProblem();
+    GridMultigrid mg(p.vessel.mesh.grid, p.dof, p.dofCount);
+    mg.setOperator(p.k0, p.active);
+    const Eigen::SparseMatrix<double> a = masked(p);
+    // A symmetric positive semi-definite linear map, zero on the held blocks.
+    Probe q;
+    checkSymmetricPositive(mg, p, q);
+    if (QTest::currentTestFailed()) return;
+    Eigen::VectorXd cu, cv;
+    mg.applyCoarse(q.u, cu);
+    mg.applyCoarse(q.v, cv);
+    const double uv = q.u.dot(cv), vu = q.v.dot(cu);
+    QVERIFY(std::abs(uv - vu) <= 1e-10 * std::sqrt(q.u.dot(cu) * q.v.dot(cv)));
+    QVERIFY(q.u.dot(cu) >= 0.0 && q.v.dot(cv) >= 0.0);
+    for (int b = 0; b < p.dofCount; ++b)
+        if (!p.active[b]) QCOMPARE(cu.segment<3>(3 * b).norm(), 0.0);
+    // Energy norm of the error left after one correction z of r = A e, relative to e's.
+    auto left = [&](const Eigen::VectorXd& e, bool coarse) {
+        const Eigen::VectorXd r = a * e;
+        Eigen::VectorXd z;
+        if (coarse) mg.applyCoarse(r, z);
+        else mg.apply(r, z);
+        const Eigen::VectorXd d = e - z;
+        return std::sqrt(d.dot(a * d) / e.dot(r));
+    };
+    // A smooth error (the vessel bowed sideways, half a sine along its length) and a
+    // rough one (neighbouring nodes of a ring in opposite directions).
+    const auto& rest = p.vessel.mesh.restPositions;
+    double z0 = 1e300, z1 = -1e300;
+    for (const Vec3& x : rest) z0 = std::min(z0, x.z()), z1 = std::max(z1, x.z());
+    Eigen::VectorXd smooth = Eigen::VectorXd::Zero(3 * p.dofCount), rough = smooth;
+    const auto& L = p.vessel.layout;
+    for (int layer = 0; layer < 2; ++layer)
+        for (int ring = 0; ring < 48; ++ring)
+            for (int k = 0; k < 30; ++k) {
+                const int n = L.node(layer, ring, k), b = p.dof[n];
+                if (b < 0 || !p.active[b]) continue;
+                smooth[3 * b + 1] = std::sin(M_PI * (rest[n].z() - z0) / (z1 - z0));
+                rough[3 * b] = (k % 2 ? 1.0 : -1.0) * 0.01;
+            }
+    const double smoothCoarse = left(smooth, true), smoothFull = left(smooth, false);
+    const double roughCoarse = left(rough, true), roughFull = left(rough, false);
+    qInfo("energy norm of the error left: smooth %.3f (coarse correction) %.3f (V-cycle); rough %.3f / %.3f", smoothCoarse,
+          smoothFull, roughCoarse, roughFull);
+    // Measured 0.201 / 0.124 and 1.000 / 0.020: the coarse correction removes most of a
+    // smooth error and none of a rough one, which is the finest smoothing's part.
+    QVERIFY(smoothCoarse < 0.3);
+    QVERIFY(roughCoarse > 0.95 && roughFull < 0.1);
+}
+
+void TstTissueMultigrid::coarseCorrectionLowersThePredictorsError()
+{
+    // The same grab, reached in one frame from the rest shape.
+    const Problem p = makeProblem();
+    const Grab g = makeGrab(p);
+    QVERIFY(g.referenceResidual <= 1e-10);
+    PcgNewtonSolver solver(p.vessel.mesh, kGravity);
+    MassSpringState s = restState(p.vessel.mesh);
+    solver.resetWarmStart(s);
+    s.held = g.start.held;
+    s.positions = g.start.positions;
+    solver.prepare(s);  // the predictor: the rest stiffness's linear response
+    const MassSpringState predicted = s;
+    const double e0 = g.error(s), energy0 = solver.model().potentialEnergy(s.positions, s.broken);
+    QVERIFY(solver.coarseCorrection(s));
+    const double e1 = g.error(s), energy1 = solver.model().potentialEnergy(s.positions, s.broken);
+    qInfo("max error: predictor %.4f, after a coarse correction %.4f of delta; energy %.6f -> %.6f nJ", e0, e1, energy0, energy1);
+    // Measured 0.0907 -> 0.0629 of delta, 41.71 -> 39.78 nJ.
+    QVERIFY2(e1 < 0.75 * e0, qPrintable(QString("%1 -> %2").arg(e0).arg(e1)));
+    QVERIFY(energy1 < energy0);
+    for (std::size_t a = 0; a < s.positions.size(); ++a)
+        if (s.held[a]) QCOMPARE(s.positions[a], g.start.positions[a]);
+    // Without a multigrid there is no coarse space: nothing is done.
+    PcgNewtonDef cholesky;
+    cholesky.preconditioner = PcgPreconditioner::RestCholesky;
+    PcgNewtonSolver other(p.vessel.mesh, kGravity, cholesky);
+    MassSpringState t = predicted;
+    QVERIFY(!other.coarseCorrection(t));
+    QCOMPARE(t.positions, predicted.positions);
 }
 
 QTEST_GUILESS_MAIN(TstTissueMultigrid)

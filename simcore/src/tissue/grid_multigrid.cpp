@@ -134,6 +134,8 @@ GridMultigrid::~GridMultigrid() = default;
 void GridMultigrid::checkDef() const
 {
     if (def_.smootherDegree < 1) throw DefinitionError("GridMultigridDef.smootherDegree", "must be at least 1");
+    if (def_.coarseSmootherDegree < 1)
+        throw DefinitionError("GridMultigridDef.coarseSmootherDegree", "must be at least 1");
     if (!(def_.smootherRange > 1.0)) throw DefinitionError("GridMultigridDef.smootherRange", "must be > 1");
 }
 
@@ -346,7 +348,7 @@ void GridMultigrid::multiply(int level, const Eigen::VectorXd& x, Eigen::VectorX
 // D^-1 A assumed in [lambda_max / range, lambda_max], on the level's workspace (b, x,
 // r). r enters as b - A x when zeroGuess (x = 0, r = b) and leaves updated then; a
 // post-smoothing computes it and leaves it stale.
-void GridMultigrid::smooth(int level, bool zeroGuess) const
+void GridMultigrid::smooth(int level, bool zeroGuess, int degree) const
 {
     const Level& lv = levels_[level];
     const double hi = lv.lambdaMax, lo = hi / def_.smootherRange;
@@ -357,12 +359,12 @@ void GridMultigrid::smooth(int level, bool zeroGuess) const
         lv.r = lv.b - lv.ad;
     }
     applyBlocks(lv.dinv, lv.r, lv.d, 1.0 / theta);
-    for (int k = 0; k < def_.smootherDegree; ++k) {
+    for (int k = 0; k < degree; ++k) {
         lv.x += lv.d;
-        if (k + 1 == def_.smootherDegree && !zeroGuess) break;
+        if (k + 1 == degree && !zeroGuess) break;
         multiply(level, lv.d, lv.ad);
         lv.r -= lv.ad;
-        if (k + 1 == def_.smootherDegree) break;
+        if (k + 1 == degree) break;
         const double rhoNew = 1.0 / (2.0 * sigma - rho);
         applyBlocks(lv.dinv, lv.r, lv.z, 2.0 * rhoNew / delta);
         lv.d = rhoNew * rho * lv.d + lv.z;
@@ -371,7 +373,7 @@ void GridMultigrid::smooth(int level, bool zeroGuess) const
 }
 
 // Solves (approximately) on the level's workspace: b in, x out.
-void GridMultigrid::vcycle(int level) const
+void GridMultigrid::vcycle(int level, int degree) const
 {
     const Level& lv = levels_[level];
     if (level + 1 == static_cast<int>(levels_.size())) {
@@ -381,11 +383,11 @@ void GridMultigrid::vcycle(int level) const
     const Level& next = levels_[level + 1];
     lv.x.setZero(lv.b.size());
     lv.r = lv.b;
-    smooth(level, true);
+    smooth(level, true, degree);
     next.b.noalias() = lv.pt * lv.r;
-    vcycle(level + 1);
+    vcycle(level + 1, degree);
     lv.x.noalias() += lv.p * next.x;
-    smooth(level, false);
+    smooth(level, false, degree);
 }
 
 void GridMultigrid::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const
@@ -393,12 +395,31 @@ void GridMultigrid::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const
     if (levels_.empty()) throw DefinitionError("GridMultigrid.apply", "setOperator() was not called");
     const Level& fine = levels_.front();
     fine.b = r;
-    for (int d = 0; d < dofCount_; ++d)
-        if (!active_[d]) fine.b.segment<3>(3 * d).setZero();
-    vcycle(0);
+    maskInactive(fine.b);
+    vcycle(0, def_.smootherDegree);
     z = fine.x;
+    maskInactive(z);
+}
+
+void GridMultigrid::applyCoarse(const Eigen::VectorXd& r, Eigen::VectorXd& z) const
+{
+    if (levels_.size() < 2) {
+        apply(r, z);
+        return;
+    }
+    const Level& fine = levels_.front();
+    fine.b = r;
+    maskInactive(fine.b);
+    levels_[1].b.noalias() = fine.pt * fine.b;
+    vcycle(1, def_.coarseSmootherDegree);
+    z.noalias() = fine.p * levels_[1].x;
+    maskInactive(z);
+}
+
+void GridMultigrid::maskInactive(Eigen::VectorXd& v) const
+{
     for (int d = 0; d < dofCount_; ++d)
-        if (!active_[d]) z.segment<3>(3 * d).setZero();
+        if (!active_[d]) v.segment<3>(3 * d).setZero();
 }
 
 }  // namespace simcore

@@ -363,6 +363,27 @@ void PcgNewtonSolver::cgUnit(MassSpringState& s)
     }
 }
 
+bool PcgNewtonSolver::coarseCorrection(MassSpringState& s)
+{
+    if (dofCount_ == 0 || effectivePreconditioner() != PcgPreconditioner::Multigrid) return false;
+    prepare(s);
+    cg_.open = cg_.haveLast = false;  // the nodes move: an open iteration is stale
+    auto& c = coarse_;
+    residual(s, c.r);
+    factor_->mg->applyCoarse(c.r, c.z);
+    c.z.array() *= heldMask_.array();
+    double longest = 0.0;
+    for (int d = 0; d < dofCount_; ++d) longest = std::max(longest, c.z.segment<3>(3 * d).squaredNorm());
+    longest = std::sqrt(longest);
+    if (longest == 0.0) return true;
+    const double radius = 0.5 * model_.shortestRestLength();
+    const double a = longest > radius ? radius / longest : 1.0;
+    for (std::size_t i = 0; i < s.positions.size(); ++i)
+        if (dof_[i] >= 0 && !s.held[i]) s.positions[i] += a * c.z.segment<3>(3 * dof_[i]);
+    lastX_ = s.positions;
+    return true;
+}
+
 void PcgNewtonSolver::iterate(MassSpringState& s)
 {
     if (dofCount_ == 0) return;

@@ -23,6 +23,10 @@ struct GridMultigridDef {
     int smootherDegree = 2;       // Chebyshev degree of each pre- and post-smoothing (1: damped block Jacobi)
     double smootherRange = 8.0;   // the smoother targets [lambda_max / range, lambda_max] of D^-1 A (dimensionless)
     int coarsestNodes = 400;      // grid nodes at which coarsening stops and a sparse Cholesky takes over
+    // Chebyshev degree of applyCoarse()'s smoothing. 1 halves its cost at 10k nodes
+    // (0.58 against 1.06 ms) for a little less of the predictor's error removed (tracking
+    // benchmark at 2 ms: 3.2 % of delta against 2.7 %; docs/tissue.md, session 9).
+    int coarseSmootherDegree = 1;
 };
 
 // y = sum over links of H_l (x_i - x_j) added at i, subtracted at j (ends: dof blocks,
@@ -62,6 +66,11 @@ public:
     // z = one V-cycle applied to r (3 dofCount), from a zero guess; a fixed linear,
     // symmetric positive definite map. z is zero on inactive blocks.
     void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
+    // z = the coarse-grid correction alone, P V(P^T r) with the V-cycle starting at the
+    // second level (smoothing of degree coarseSmootherDegree): the smooth part of A^-1 r,
+    // which the finest smoothing (most of apply()'s cost) would only refine. Also a
+    // fixed linear, symmetric positive semi-definite map. With a single level, apply().
+    void applyCoarse(const Eigen::VectorXd& r, Eigen::VectorXd& z) const;
 
     // Settings; changes take effect at the next setOperator().
     GridMultigridDef& def() { return def_; }
@@ -75,8 +84,9 @@ private:
     struct Level;
     struct Coarsest;
     void multiply(int level, const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
-    void smooth(int level, bool zeroGuess) const;
-    void vcycle(int level) const;
+    void smooth(int level, bool zeroGuess, int degree) const;
+    void vcycle(int level, int degree) const;
+    void maskInactive(Eigen::VectorXd& v) const;
 
     GridMultigridDef def_;
     NodeGrid grid_;

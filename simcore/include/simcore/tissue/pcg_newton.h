@@ -78,6 +78,7 @@ struct PcgNewtonDef {
     PcgWorkUnit workUnit = PcgWorkUnit::NewtonIteration;
 };
 
+
 class PcgNewtonSolver final : public QuasiStaticSolver {
 public:
     PcgNewtonSolver(const MassSpringTemplate& mesh, const Vec3& gravity_mm_per_s2, const PcgNewtonDef& def = {});
@@ -95,6 +96,16 @@ public:
     // PcgWorkUnit::CgStep: a Newton iteration is open, so the next unit continues it (one
     // V-cycle and one product) unless the state is changed first; otherwise it linearises.
     bool iterationOpen() const { return cg_.open; }
+    // A unit of work cheaper than any CG unit, for a budget too small for one (Multigrid
+    // only; otherwise it does nothing and returns false): the residual, the V-cycle's
+    // coarse-grid correction of it without the finest smoothing, and a unit step along
+    // it (the Galerkin coarse space's exact step for the rest stiffness), within the CG
+    // steps' trust radius. The linear predictor's error is smooth and global (the
+    // stiffened wall near a grab carries the far field further than the rest response
+    // does); this removes much of it for ~40 % of an opening CG unit, so that a 2 ms
+    // frame at 10k nodes gets a global correction (docs/tissue.md, session 9). Closes
+    // an open CG iteration.
+    bool coarseCorrection(MassSpringState& s);
     // The predictor measures the held nodes' motion from the positions the solver
     // last left (initially the rest shape); call this when the state was changed
     // behind the solver's back.
@@ -177,6 +188,9 @@ private:
         Eigen::VectorXd r, r1, p, res, z, dir, q;
         std::vector<Vec3> x0;
     } work_;
+    struct Coarse {
+        Eigen::VectorXd r, z;  // its own: an open CG iteration's vectors stay as they are
+    } coarse_;
 };
 
 }  // namespace simcore
