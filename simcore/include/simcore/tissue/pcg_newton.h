@@ -102,7 +102,7 @@ public:
     // it (the Galerkin coarse space's exact step for the rest stiffness), within the CG
     // steps' trust radius. The linear predictor's error is smooth and global (the
     // stiffened wall near a grab carries the far field further than the rest response
-    // does); this removes much of it for ~40 % of an opening CG unit, so that a 2 ms
+    // does); this removes much of it for under a third of an opening CG unit, so that a 2 ms
     // frame at 10k nodes gets a global correction (docs/tissue.md, session 9). Closes
     // an open CG iteration.
     bool coarseCorrection(MassSpringState& s);
