@@ -243,7 +243,8 @@ void probe(const Scenario& sc, const References& refs, simcore::QuasiStaticSolve
             };
             MassSpringState r = c;
             r.positions = refs.frames[f - 1];
-            std::fprintf(stderr, " energy %.9g neg %d; reference energy %.9g neg %d",
+            std::fprintf(stderr, " tracked energy %.9g neg %d; direct energy %.9g neg %d; reference energy %.9g neg %d",
+                         nd.model().potentialEnergy(s.positions, s.broken), inertia(s),
                          nd.model().potentialEnergy(c.positions, c.broken), inertia(c),
                          nd.model().potentialEnergy(r.positions, r.broken), inertia(r));
         }
