@@ -78,7 +78,6 @@ struct PcgNewtonDef {
     PcgWorkUnit workUnit = PcgWorkUnit::NewtonIteration;
 };
 
-
 class PcgNewtonSolver final : public QuasiStaticSolver {
 public:
     PcgNewtonSolver(const MassSpringTemplate& mesh, const Vec3& gravity_mm_per_s2, const PcgNewtonDef& def = {});
