@@ -369,8 +369,8 @@ void TstTissueMultigrid::coarseCorrectionIsTheSmoothPart()
     // A smooth error (the vessel bowed sideways, half a sine along its length) and a
     // rough one (neighbouring nodes of a ring in opposite directions).
     const auto& rest = p.vessel.mesh.restPositions;
-    double z0 = 1e300, z1 = -1e300;
-    for (const Vec3& x : rest) z0 = std::min(z0, x.z()), z1 = std::max(z1, x.z());
+    double x0 = 1e300, x1 = -1e300;  // the vessel's axis is x
+    for (const Vec3& x : rest) x0 = std::min(x0, x.x()), x1 = std::max(x1, x.x());
     Eigen::VectorXd smooth = Eigen::VectorXd::Zero(3 * p.dofCount), rough = smooth;
     const auto& L = p.vessel.layout;
     for (int layer = 0; layer < 2; ++layer)
@@ -378,16 +378,17 @@ void TstTissueMultigrid::coarseCorrectionIsTheSmoothPart()
             for (int k = 0; k < 30; ++k) {
                 const int n = L.node(layer, ring, k), b = p.dof[n];
                 if (b < 0 || !p.active[b]) continue;
-                smooth[3 * b + 1] = std::sin(M_PI * (rest[n].z() - z0) / (z1 - z0));
+                smooth[3 * b + 1] = std::sin(M_PI * (rest[n].x() - x0) / (x1 - x0));
                 rough[3 * b] = (k % 2 ? 1.0 : -1.0) * 0.01;
             }
     const double smoothCoarse = left(smooth, true), smoothFull = left(smooth, false);
     const double roughCoarse = left(rough, true), roughFull = left(rough, false);
     qInfo("energy norm of the error left: smooth %.3f (coarse correction) %.3f (V-cycle); rough %.3f / %.3f", smoothCoarse,
           smoothFull, roughCoarse, roughFull);
-    // Measured 0.201 / 0.124 and 1.000 / 0.020: the coarse correction removes most of a
-    // smooth error and none of a rough one, which is the finest smoothing's part.
-    QVERIFY(smoothCoarse < 0.3);
+    // Measured 0.092 / 0.249 and 1.000 / 0.020: the coarse correction removes most of a
+    // smooth error (more of it than a whole V-cycle does) and none of a rough one, which
+    // is the finest smoothing's part.
+    QVERIFY(smoothCoarse < 0.2);
     QVERIFY(roughCoarse > 0.95 && roughFull < 0.1);
 }
 
