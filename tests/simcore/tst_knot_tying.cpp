@@ -390,6 +390,7 @@ void TstKnotTying::windsTheLongEndAroundTheJaws()
     QCOMPARE(r.breaks, 0);
     QVERIFY2(r.edgeErrorWound < 1e-6, qPrintable(QString("edge error %1").arg(r.edgeErrorWound)));
     const double expected = wraps - 0.25 * winding;
+    qInfo("wound %.3f turns (expected %.2f), edge error %.1e", r.turns, expected, r.edgeErrorWound);
     QVERIFY2(std::abs(std::abs(r.turns) - expected) < 0.1, qPrintable(QString("turns %1, expected %2").arg(r.turns).arg(expected)));
     // The sense of the turns follows the winding.
     QCOMPARE(r.turns > 0, winding > 0);
@@ -418,6 +419,7 @@ void TstKnotTying::tiesASingleThrow()
     // The tail's end lies crumpled on the mat: the grasp rule takes the end
     // node between the jaws, not the crumple's point nearest the tips (0.6 mm
     // from the end before), so no free end is left for the turn to slip over.
+    qInfo("short end taken %.3f mm from its end; edge error %.1e", r.threadLength - r.shortGraspArc, r.maxEdgeError);
     QVERIFY2(r.threadLength - r.shortGraspArc < 0.15,
              qPrintable(QString("short end taken %1 mm from its end").arg(r.threadLength - r.shortGraspArc)));
     QVERIFY2(r.maxEdgeError < 1e-6, qPrintable(QString("edge error %1").arg(r.maxEdgeError)));

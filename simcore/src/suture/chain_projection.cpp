@@ -7,6 +7,16 @@ namespace simcore::detail {
 
 namespace {
 
+// The fallback sweeps only bring a stalled set back into Newton's reach: Newton finishes
+// from a relative first-edge error of 1e-3 in a few iterations, while sweeping on to
+// 1e-8 took most of a step (their rate is about the run's slack).
+constexpr double kSweepTolerance = 1e-3;
+// Newton is judged stalled when its error has not halved over three iterations: where it
+// stalls (a taut sub-span next to a contact-weighted node) it gains about 1 % an
+// iteration, and waiting eight iterations for that was a third of the bench's full step.
+constexpr int kStallIterations = 3;
+constexpr double kStallRatio = 0.5;
+
 Vec3 unitOr(const Vec3& v, const Vec3& fallback)
 {
     const double n = v.norm();
@@ -114,7 +124,7 @@ void sweepRuns(std::vector<Vec3>& x, const std::vector<double>& rest, const std:
                 }
                 up(a, b);
                 down(b, a);
-                if (std::abs((x[a] - x[a - 1]).norm() / rest[a - 1] - 1.0) < 1e-8) break;
+                if (std::abs((x[a] - x[a - 1]).norm() / rest[a - 1] - 1.0) < kSweepTolerance) break;
             }
         };
         if (left && right) {
@@ -172,7 +182,7 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
         if (err < tolerance || it == maxIterations) break;
         // Stalled (an infeasible or badly conditioned set): stop spending
         // iterations; the caller's fallback takes over.
-        if (it >= 8 && err > 0.9 * errThreeAgo) break;
+        if (it >= kStallIterations && err > kStallRatio * errThreeAgo) break;
         errThreeAgo = err2, err2 = err1, err1 = err;
         for (int e = 0; e < m; ++e) {
             const int i = first + e;

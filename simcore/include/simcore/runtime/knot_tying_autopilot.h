@@ -34,7 +34,10 @@ struct KnotTyingDef {
     double wrapHeight_mm = 1.6;               // jaws (level) this far above the stitch while the thread is wound, mm
     double wrapOffset_mm = 0.0;               // centre of the turns this far past the long end's hole, away from the stitch, mm
     double wrapBack_mm = 1.6;                 // turns this far behind the jaw tips, along the jaws, mm
-    double wrapRadius_mm = 1.0;               // radius of the working hand's circle about the jaws, mm
+    // Radius of the working hand's circle about the jaws, mm. 0.8: the winding holds in
+    // both senses however the chain projection converges (at 1.0 the turn wound in the
+    // negative sense slid off the jaws once the projection's fallback changed; docs/suture.md).
+    double wrapRadius_mm = 0.8;
     double pitch_deg = 35.0;                  // jaws tipped down toward the short end (reach the mat, keep the loop up), degrees
     double reachOpening = 0.6;                // jaw opening when reaching for the short end (0..1)
     double drawBack_mm = 1.2;                 // the short end drawn back past where the turns were, mm
