@@ -252,10 +252,24 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
 double projectChainLengths(std::vector<Vec3>& x, const std::vector<double>& rest, const std::vector<double>& invMass,
                            int first, int last, ChainProjectionWork& w, int maxIterations, double tolerance)
 {
-    double err = newton(x, rest, invMass, first, last, w, std::min(maxIterations, 20), tolerance);
-    if (err < tolerance) return err;
-    sweepRuns(x, rest, invMass, first, last, false, tolerance);
-    return newton(x, rest, invMass, first, last, w, maxIterations, tolerance);
+    // Each run between pinned nodes on its own: pinned nodes do not move, so the runs
+    // are independent, and one that stalls no longer cuts the others' line searches or
+    // sends them through the fallback.
+    double worst = 0.0;
+    for (int a = first; a < last;) {
+        int b = a + 1;
+        while (b < last && invMass[b] > 0) ++b;
+        if (b > a + 1 || invMass[a] > 0 || invMass[b] > 0) {
+            double err = newton(x, rest, invMass, a, b, w, std::min(maxIterations, 20), tolerance);
+            if (err >= tolerance) {
+                sweepRuns(x, rest, invMass, a, b, false, tolerance);
+                err = newton(x, rest, invMass, a, b, w, maxIterations, tolerance);
+            }
+            worst = std::max(worst, err);
+        }
+        a = b;
+    }
+    return worst;
 }
 
 }  // namespace simcore::detail
