@@ -13,7 +13,7 @@ namespace {
 constexpr double kSweepTolerance = 1e-3;
 // Newton is judged stalled when its error has not halved over three iterations: where it
 // stalls (a taut sub-span next to a contact-weighted node) it gains about 1 % an
-// iteration, and waiting eight iterations for that was a third of the bench's full step.
+// iteration (docs/suture.md, session 5), so waiting longer only delays the fallback.
 constexpr int kStallIterations = 3;
 constexpr double kStallRatio = 0.5;
 

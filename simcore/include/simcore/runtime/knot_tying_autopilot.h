@@ -35,8 +35,8 @@ struct KnotTyingDef {
     double wrapOffset_mm = 0.0;               // centre of the turns this far past the long end's hole, away from the stitch, mm
     double wrapBack_mm = 1.6;                 // turns this far behind the jaw tips, along the jaws, mm
     // Radius of the working hand's circle about the jaws, mm. 0.8: the winding holds in
-    // both senses however the chain projection converges (at 1.0 the turn wound in the
-    // negative sense slid off the jaws once the projection's fallback changed; docs/suture.md).
+    // both senses under the chain projection before and after session 10's change to its
+    // fallback; at 1.0 the negative-sense turn slid off the jaws after it (docs/suture.md).
     double wrapRadius_mm = 0.8;
     double pitch_deg = 35.0;                  // jaws tipped down toward the short end (reach the mat, keep the loop up), degrees
     double reachOpening = 0.6;                // jaw opening when reaching for the short end (0..1)
