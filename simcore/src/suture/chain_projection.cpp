@@ -161,24 +161,32 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
     w.rhs.resize(m);
     w.lambda.resize(m);
     w.cp.resize(m);
-    double err = 0.0, errThreeAgo = 1e300, err1 = 1e300, err2 = 1e300;
-    for (int it = 0; it <= maxIterations; ++it) {
-        err = 0.0;
-        double merit0 = 0.0;  // sum of squared relative residuals, for the line search
+    w.dx.resize(m + 1);
+    // The residual at x: edge vectors, C = (|d|^2 - l^2) / (2 l) (its gradient is d / l, and
+    // |C| / l is the relative length error to first order), the max relative error and the
+    // merit (sum of squared relative errors) over the edges that can move. False as soon
+    // as the merit reaches `bound` (the terms are >= 0: a line-search try has failed). An
+    // accepted try has so computed the next iteration's residual.
+    auto residual = [&](double bound, double& merit, double& maxErr) {
+        merit = 0.0, maxErr = 0.0;
         for (int e = 0; e < m; ++e) {
             const int i = first + e;
             w.d[e] = x[i + 1] - x[i];
             const double l = rest[i];
-            // C = (|d|^2 - l^2) / (2 l): its gradient is d / l, and |C| / l is the
-            // relative length error to first order.
             const double c = (w.d[e].squaredNorm() - l * l) / (2.0 * l);
             w.rhs[e] = c;
-            if (invMass[i] + invMass[i + 1] > 0) {
-                const double q = c / l;
-                err = std::max(err, std::abs(q));
-                merit0 += q * q;
-            }
+            if (invMass[i] + invMass[i + 1] <= 0) continue;
+            const double q = c / l;
+            maxErr = std::max(maxErr, std::abs(q));
+            merit += q * q;
+            if (!(merit < bound)) return false;
         }
+        return true;
+    };
+    double err = 0.0, merit0 = 0.0;
+    residual(1e300, merit0, err);
+    double errThreeAgo = 1e300, err1 = 1e300, err2 = 1e300;
+    for (int it = 0; it <= maxIterations; ++it) {
         if (err < tolerance || it == maxIterations) break;
         // Stalled (an infeasible or badly conditioned set): stop spending
         // iterations; the caller's fallback takes over.
@@ -202,24 +210,21 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
                            : 0.0;
         }
         // Thomas algorithm; the matrix is symmetric positive definite.
-        double b = w.diag[0];
-        w.cp[0] = w.off[0] / b;
-        w.lambda[0] = w.rhs[0] / b;
+        double inv = 1.0 / w.diag[0];
+        w.cp[0] = w.off[0] * inv;
+        w.lambda[0] = w.rhs[0] * inv;
         for (int e = 1; e < m; ++e) {
-            b = w.diag[e] - w.off[e - 1] * w.cp[e - 1];
+            double b = w.diag[e] - w.off[e - 1] * w.cp[e - 1];
             // A singular system (a free node between two pins, both edges in one
             // line: no motion of it changes their lengths to first order) would
             // give an infinite step; that row keeps only its own diagonal.
             if (!(b > 1e-9 * w.diag[e])) b = w.diag[e];
-            w.cp[e] = w.off[e] / b;
-            w.lambda[e] = (w.rhs[e] - w.off[e - 1] * w.lambda[e - 1]) / b;
+            inv = 1.0 / b;
+            w.cp[e] = w.off[e] * inv;
+            w.lambda[e] = (w.rhs[e] - w.off[e - 1] * w.lambda[e - 1]) * inv;
         }
         for (int e = m - 2; e >= 0; --e) w.lambda[e] -= w.cp[e] * w.lambda[e + 1];
         // dx = -W J^T lambda; J^T lambda at node i = lambda_{i-1} d_{i-1}/l_{i-1} - lambda_i d_i/l_i.
-        // Far from the constraint set (a collapsed average) the full Newton step
-        // can overshoot: backtrack on the sum of squared residuals.
-        w.x0.assign(x.begin() + first, x.begin() + last + 1);
-        w.dx.resize(m + 1);
         for (int e = 0; e <= m; ++e) {
             const int i = first + e;
             Vec3 g = Vec3::Zero();
@@ -229,19 +234,21 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
             }
             w.dx[e] = -invMass[i] * g;
         }
-        double alpha = 1.0;
+        // Far from the constraint set (a collapsed average) the full Newton step
+        // can overshoot: backtrack on the merit. Each try moves x from the last
+        // one (to the start plus alpha dx), so the start need not be kept.
+        double alpha = 1.0, applied = 0.0;
         for (int tries = 0; tries < 12; ++tries, alpha *= 0.5) {
-            for (int e = 0; e <= m; ++e) x[first + e] = w.x0[e] + alpha * w.dx[e];
-            double merit = 0.0;
-            for (int e = 0; e < m; ++e) {
-                const int i = first + e;
-                if (invMass[i] + invMass[i + 1] <= 0) continue;
-                const double l = rest[i];
-                const double c = ((x[i + 1] - x[i]).squaredNorm() - l * l) / (2.0 * l * l);
-                merit += c * c;
-                if (!(merit < merit0)) break;  // the terms are >= 0: this try has failed already
+            const double by = alpha - applied;
+            for (int e = 0; e <= m; ++e) x[first + e] += by * w.dx[e];
+            applied = alpha;
+            double merit = 0.0, tryErr = 0.0;
+            if (residual(merit0, merit, tryErr)) {
+                err = tryErr, merit0 = merit;
+                break;
             }
-            if (merit < merit0) break;
+            // No try descended: leave x at the last one, with its residual.
+            if (tries == 11) residual(1e300, merit0, err);
         }
     }
     return err;

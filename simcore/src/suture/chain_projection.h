@@ -10,7 +10,7 @@
 namespace simcore::detail {
 
 struct ChainProjectionWork {
-    std::vector<Vec3> d, x0, dx;
+    std::vector<Vec3> d, dx;
     std::vector<double> diag, off, rhs, lambda, cp;
 };
 

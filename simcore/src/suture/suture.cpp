@@ -574,7 +574,9 @@ struct Suture::Impl {
                 return;
             }
         }
-        // Near an edge or corner of the face.
+        // Near an edge or corner of the face. No point of the face is nearer than its
+        // plane, so a node a radius or more from the plane is clear of it.
+        if (std::abs(d) >= r) return;
         const auto h = closestPointTriangle(x, a, b, c);
         if (h.distance >= r) return;
         x = h.point + r * ((x - h.point).dot(nt) >= 0 ? unitOr(x - h.point, nt) : nt);
@@ -826,6 +828,33 @@ struct Suture::Impl {
 
     bool anyContact() const { return selfContact || !capsules.empty() || !planes.empty() || !surfaces.empty(); }
 
+    // A bridge of at most kBridgeNodes free nodes between two anchors (pinned or
+    // contact-weighted nodes) pulled nearly straight (the anchors at least kBridgeTaut
+    // of its rest length apart) takes the contact weight too. Typically these are the
+    // nodes exempt from tissue contact next to a pierce, between the pinned hole and
+    // the thread that a contact pass has pushed out onto the wall, a little further
+    // than the bridge reaches. With light nodes between heavy anchors, Newton's linear
+    // model bends the bridge sideways, which shortens it only to second order, and
+    // stalls: in the benchmark's `full` step twice a step, each time sending the run
+    // through the fallback sweeps. Weighted alike, the bridge and its anchors share
+    // the correction. Slack or longer bridges keep their light weight: weighting them
+    // too changed how knots tie (tst_knot_motion) and sag (tst_suture_gravity).
+    static constexpr int kBridgeNodes = 5;
+    static constexpr double kBridgeTaut = 0.99;
+    static void weighTautBridges(Piece& pc, double factor)
+    {
+        int prev = -1;
+        double reach = 0.0;  // rest length from the last anchor
+        for (int i = 0; i < pc.nodeCount(); ++i) {
+            if (i > 0) reach += pc.rest[i - 1];
+            if (!(pc.pinned[i] || pc.contact[i])) continue;
+            if (prev >= 0 && i - prev - 1 <= kBridgeNodes && (pc.x[i] - pc.x[prev]).norm() >= kBridgeTaut * reach)
+                for (int j = prev + 1; j < i; ++j) pc.invMass[j] = pc.baseInvMass[j] * factor;
+            prev = i;
+            reach = 0.0;
+        }
+    }
+
     // Nodes in contact weigh more in the length projection, so that it restores
     // the edges mostly by moving the free nodes and leaves contacts nearly as
     // the contact pass set them.
@@ -834,9 +863,11 @@ struct Suture::Impl {
         for (int p = 0; p < int(pieces.size()); ++p) {
             auto& pc = pieces[p];
             setInvMass(pc);
-            if (weighContacts)
+            if (weighContacts) {
                 for (int i = 0; i < pc.nodeCount(); ++i)
                     if (pc.contact[i]) pc.invMass[i] *= factor;
+                weighTautBridges(pc, factor);
+            }
             detail::projectChainLengths(pc.x, pc.rest, pc.invMass, 0, pc.nodeCount() - 1, work);
             if (!needleHeld(p)) rigidifyNeedle(pc);
         }
@@ -865,12 +896,10 @@ struct Suture::Impl {
         }
         if (!surfaces.empty()) buildTriangleHashes();
         ++contactStep;  // the per-node triangle candidates are this step's
-        // Between contact passes the lengths are only relaxed (Gauss-Seidel, a
-        // few O(n) sweeps); the exact projection runs once, at the end, from a
-        // nearly feasible state where Newton converges in a few iterations.
-        // (Exact projections between the passes cost five times as much, and
-        // from a contact pass's large local push Newton's linearisation of a
-        // nearly taut run next to heavy contact nodes stalls.)
+        // Contact passes alternate with exact length projections, the nodes a pass
+        // touched weighted (kContactInvMassFactor). (Stopping the projections between
+        // the passes at 1e-6 saved 13 % of Newton's work in the benchmark but changed
+        // tst_knot_motion's mirrored throw: not kept.)
         for (int it = 0; it < def.contactIterations; ++it) {
             projectAll(it > 0);
             if (!anyContact()) break;
