@@ -8,7 +8,8 @@
 // motion: any sinking while tying (0.01 mm/s is enough) or a second throw
 // leaves no knot (docs/suture.md, Knot tying, session 7).
 // Exploration (the `explore` case, skipped unless KM_SET is set):
-//   KM_SET="key=value,..."  other knobs (keys and defaults: knobs() below)
+//   KM_SET="key=value,..."  other knobs (keys and defaults: knobs() below; `jitter`
+//                           and `seed` perturb the laid thread by round-off-sized amounts)
 //   KM_TRACE                phase reports, KM_WIND the paper crossing while
 //                           circling, KM_GAP the closest edges of the two strands,
 //                           KM_EVERY=N closures every N steps of a move
@@ -44,7 +45,7 @@ Knobs knobs(const char* set = nullptr)
         {"slack", 0.3},  {"pull_h", 0.3}, {"wind", -1},    {"wind2", -1},  {"coil_s", 1.0},     {"move_s", 0.5},
         {"pull_s", 1.0}, {"settle", 1.0}, {"grav", 0},     {"throws", 1},  {"wraps", 1},        {"wraps2", 1},
         {"knot_h", 0.15}, {"hold", 0.2},  {"pre_x", 1.5},  {"pre_z", 1.5}, {"mirror", 0},       {"sink", 0.0},
-        {"grav_after", 0}};
+        {"grav_after", 0}, {"jitter", 0},   {"seed", 1}};
     if (set) {
         std::string s(set);
         for (std::size_t pos = 0; pos < s.size();) {
@@ -135,6 +136,13 @@ TieOutcome tie(Knobs P)
     const Vec3 swageOff = pose0.orientation.conjugate() * (x0[first] - pose0.position);  // local
     const Vec3 tipDir0 = (x0[0] - x0[first]).normalized();                                 // swage to tip, world
     Vec3 swage = x0[first], shortHand = x0[iShort] + Vec3(0.3, 0, 0), tipDir = tipDir0;
+    if (P["jitter"] > 0) {
+        // A round-off-sized difference of where the short end's hand starts (`jitter` mm
+        // per coordinate, normal, seeded by `seed`): how much the outcome depends on it.
+        std::mt19937_64 rng{static_cast<std::uint64_t>(P["seed"])};
+        std::normal_distribution<double> g(0.0, P["jitter"]);
+        shortHand += Vec3(g(rng), g(rng), g(rng));
+    }
     double maxEdge = 0;
     double t = 0;
     auto place = [&] {

@@ -83,6 +83,10 @@ struct Suture::Impl {
     std::vector<std::array<std::int32_t, 4>> selfPairs; // (piece, edge, piece, edge) candidates of the Verlet list
     std::vector<std::vector<Vec3>> selfLo, selfHi;     // per node: box of the list's build (swept, grown by the margin)
     std::vector<std::vector<std::uint32_t>> triStamp;  // per surface, per triangle
+    // Per surface, per triangle: its unit normal, computed once a step (contactStep)
+    // when a node first tests it, not in each of the step's contact passes.
+    std::vector<std::vector<Vec3>> triNormal;
+    std::vector<std::vector<std::uint64_t>> triNormalStep;
     std::uint32_t stampClock = 0;
     std::vector<std::vector<Vec3>> triSnapshot;        // surface positions at the last hash build
     std::vector<double> triMargin;                     // mm, growth of the hashed triangle boxes
@@ -555,11 +559,10 @@ struct Suture::Impl {
     }
 
     // Node against a tissue triangle, one-sided by the face normal.
-    void triangleContact(Piece& pc, int i, const Vec3& a, const Vec3& b, const Vec3& c, double r)
+    void triangleContact(Piece& pc, int i, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& nt, double r)
     {
         Vec3& x = pc.x[i];
         const Vec3& x0 = pc.xOld[i];
-        const Vec3 nt = unitOr((b - a).cross(c - a), Vec3::UnitZ());
         const double d0 = (x0 - a).dot(nt);
         if (d0 < -r) return;  // came from behind the face (inside the wall): not this face's business
         const double d = (x - a).dot(nt);
@@ -630,7 +633,14 @@ struct Suture::Impl {
                             nt.tris.push_back(t);
                         });
                     }
-                    for (const std::int32_t t : nt.tris) triangleContact(pc, i, P[T[t][0]], P[T[t][1]], P[T[t][2]], r);
+                    for (const std::int32_t t : nt.tris) {
+                        const Vec3 &a = P[T[t][0]], &b = P[T[t][1]], &c = P[T[t][2]];
+                        if (triNormalStep[sidx][t] != contactStep) {
+                            triNormalStep[sidx][t] = contactStep;
+                            triNormal[sidx][t] = unitOr((b - a).cross(c - a), Vec3::UnitZ());
+                        }
+                        triangleContact(pc, i, a, b, c, triNormal[sidx][t], r);
+                    }
                 }
             }
         }
@@ -644,6 +654,8 @@ struct Suture::Impl {
     {
         triHash.resize(surfaces.size());
         triStamp.resize(surfaces.size());
+        triNormal.resize(surfaces.size());
+        triNormalStep.resize(surfaces.size());
         triSnapshot.resize(surfaces.size());
         triMargin.resize(surfaces.size(), 0.0);
         triBox.resize(surfaces.size(), {Vec3::Zero(), Vec3::Zero()});
@@ -669,6 +681,8 @@ struct Suture::Impl {
             const Vec3 pad = Vec3::Constant(triMargin[sidx]);
             triHash[sidx].reset(cell, 2 * T.size());
             triStamp[sidx].assign(T.size(), 0);
+            triNormal[sidx].assign(T.size(), Vec3::UnitZ());
+            triNormalStep[sidx].assign(T.size(), 0);
             snap = P;
             Vec3 slo = Vec3::Constant(1e300), shi = Vec3::Constant(-1e300);
             for (int t = 0; t < int(T.size()); ++t) {
