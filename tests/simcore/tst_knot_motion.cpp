@@ -7,9 +7,12 @@
 // throw then holds under gravity, in air and in saline. It is not a robust
 // motion: any sinking while tying (0.01 mm/s is enough) or a second throw
 // leaves no knot (docs/suture.md, Knot tying, session 7).
+// Each case runs the motion from 20 starts (the laid one and 19 with the short end's
+// hand moved by a nanometre) and asks for the throw from at least 15, never a wrong
+// label (session 11: one start alone is decided by round-off one time in twenty).
 // Exploration (the `explore` case, skipped unless KM_SET is set):
 //   KM_SET="key=value,..."  other knobs (keys and defaults: knobs() below; `jitter`
-//                           and `seed` perturb the laid thread by round-off-sized amounts)
+//                           and `seed` move the short end's hand's start by round-off-sized amounts)
 //   KM_TRACE                phase reports, KM_WIND the paper crossing while
 //                           circling, KM_GAP the closest edges of the two strands,
 //                           KM_EVERY=N closures every N steps of a move
@@ -314,6 +317,49 @@ void print(const TieOutcome& o)
     qInfo("  trefoil closures %d/676, loop %.2f mm, edge error %.1e", o.trefoilClosures, o.loop_mm, o.maxEdgeError);
 }
 
+// The motion from the start as laid and from kStarts - 1 starts whose short-end hand
+// is moved by a nanometre (`jitter`): round-off-sized differences decide some runs
+// (measured, session 11: 156 of 160 such starts tie), so one start alone says little
+// about the motion, and a change of round-off alone could fail or pass it.
+constexpr int kStarts = 20;
+constexpr int kMustTie = 15;  // of kStarts: a regression (0-50 %) fails, one unlucky start does not
+
+struct StartsOutcome {
+    int withLabel = 0;            // runs whose 200 views all gave the expected label
+    int none = 0;                 // runs whose 200 views all gave "none 0"
+    int other = 0;                // anything else: a mislabel or views that disagree
+    double maxEdgeError = 0;      // over every step of every run
+    int minTrefoilClosures = 676; // over the runs with the expected label
+    int maxTrefoilClosures = 0;   // over all runs
+};
+
+StartsOutcome tieFromStarts(Knobs P, const QString& expected)
+{
+    StartsOutcome out;
+    for (int k = 0; k < kStarts; ++k) {
+        P["jitter"] = k == 0 ? 0.0 : 1e-6;
+        P["seed"] = k;
+        const TieOutcome o = tie(P);
+        out.maxEdgeError = std::max(out.maxEdgeError, o.maxEdgeError);
+        out.maxTrefoilClosures = std::max(out.maxTrefoilClosures, o.trefoilClosures);
+        const QString label = o.views.size() == 1 ? QString::fromStdString(o.views.begin()->first) : QString();
+        if (label == expected) {
+            ++out.withLabel;
+            out.minTrefoilClosures = std::min(out.minTrefoilClosures, o.trefoilClosures);
+        } else if (label == "none 0") {
+            ++out.none;
+        } else {
+            ++out.other;
+            print(o);
+        }
+    }
+    qInfo("  %d of %d starts '%s', %d 'none 0', %d other; edge error %.1e; trefoil closures: fewest of a run with the "
+          "label %d, most of any run %d (of 676)",
+          out.withLabel, kStarts, qPrintable(expected), out.none, out.other, out.maxEdgeError, out.minTrefoilClosures,
+          out.maxTrefoilClosures);
+    return out;
+}
+
 }  // namespace
 
 class TstKnotMotion : public QObject {
@@ -344,16 +390,20 @@ void TstKnotMotion::tiesASingleThrowOfEitherHand()
     Knobs P = knobs();
     P["mirror"] = mirror;
     P["wraps"] = wraps;
-    const TieOutcome o = tie(P);
-    print(o);
+    const StartsOutcome o = tieFromStarts(P, expected);
     QVERIFY2(o.maxEdgeError < 1e-6, qPrintable(QString("edge error %1").arg(o.maxEdgeError)));
-    // Measured: the mirrored motion gives the mirrored throw, 200 of 200 views
-    // and 676 of 676 closures each.
-    QCOMPARE(o.views.size(), std::size_t(1));
-    QCOMPARE(QString::fromStdString(o.views.begin()->first), expected);
-    // The control's loose strands make a trefoil for a few closures (26 of 676
-    // measured): under 5 %; the throws for at least 600.
-    QVERIFY(wraps == 0 ? o.trefoilClosures < 34 : o.trefoilClosures >= 600);
+    // Never a wrong label: each run is the expected throw or no knot, from all 200
+    // views (measured: the mirrored motion gives the mirrored throw).
+    QCOMPARE(o.other, 0);
+    if (wraps == 0) {
+        // The control ties nothing from any start. Its loose strands make a trefoil
+        // for a few closures (26 of 676 measured): under 5 %.
+        QCOMPARE(o.withLabel, kStarts);
+        QVERIFY(o.maxTrefoilClosures < 34);
+    } else {
+        QVERIFY2(o.withLabel >= kMustTie, qPrintable(QString("%1 of %2 starts tied").arg(o.withLabel).arg(kStarts)));
+        QVERIFY(o.minTrefoilClosures >= 600);
+    }
 }
 
 void TstKnotMotion::theThrowHoldsUnderGravity_data()
@@ -372,11 +422,10 @@ void TstKnotMotion::theThrowHoldsUnderGravity()
     P["grav_after"] = 1;
     P["settle"] = 3.0;
     P["sink"] = sink;
-    const TieOutcome o = tie(P);
-    print(o);
+    const StartsOutcome o = tieFromStarts(P, "single 1 +1");
     QVERIFY(o.maxEdgeError < 1e-6);
-    QCOMPARE(o.views.size(), std::size_t(1));
-    QCOMPARE(QString::fromStdString(o.views.begin()->first), QString("single 1 +1"));
+    QCOMPARE(o.other, 0);
+    QVERIFY2(o.withLabel >= kMustTie, qPrintable(QString("%1 of %2 starts held").arg(o.withLabel).arg(kStarts)));
 }
 
 void TstKnotMotion::explore()
