@@ -17,6 +17,7 @@ private slots:
     void unknottedTanglesAreNone();
     void twistedButUntiedStrandsAreNone();
     void tightnessAndSlip();
+    void aTailLyingAcrossTheLoopIsNoThrow();
 };
 
 void TstKnot::knotTypesFromAnyView_data()
@@ -151,6 +152,34 @@ void TstKnot::tightnessAndSlip()
     KnotMonitor m2;
     QVERIFY(!m2.update(recogniseKnot(knotgeo::tieThrows({{3}}), {0.3, 0.2, 1.0})));
     QVERIFY(m2.update(recogniseKnot(knotgeo::tieThrows({{1}}), {0.3, 0.2, 1.0})));
+}
+
+void TstKnot::aTailLyingAcrossTheLoopIsNoThrow()
+{
+    // A single throw whose short tail comes back down and lies across the loop,
+    // touching one leg, half wound round it: a contact cluster with writhe but no
+    // throw (the knot is still a trefoil). Seen in tst_knot_motion, a throw settled
+    // under gravity (session 11).
+    auto c = knotgeo::tieThrows({{3}});
+    while (c.back().x() > 0.45) c.pop_back();  // the right tail, cut short of its way out
+    const double leg = -(0.15 + 0.2), z = -0.7, gap = 0.03;
+    knotgeo::segmentTo(c, Vec3(0.6, 0.3, z), 0.05);
+    knotgeo::segmentTo(c, Vec3(leg + 0.1, gap, z), 0.02);
+    for (int s = 0; s <= 20; ++s) {  // half way round the leg, at the gap
+        const double phi = 0.5 * std::numbers::pi + std::numbers::pi * s / 20.0;
+        knotgeo::segmentTo(c, Vec3(leg + gap * std::cos(phi), gap * std::sin(phi), z - 0.002 * s), 0.005);
+    }
+    knotgeo::segmentTo(c, Vec3(leg - 0.1, -0.2, z - 0.1), 0.02);
+    knotgeo::segmentTo(c, Vec3(-10.0, -3.0, z - 0.1), 0.05);
+    std::mt19937_64 rng(31);
+    int correct = 0;
+    for (int v = 0; v < 200; ++v) {
+        const auto r = recogniseKnot(knotgeo::randomPose(c, rng), knotgeo::randomDirection(rng));
+        const bool ok = r.label == "single" && r.throws == 1 && r.determinant == 3 && r.recognised;
+        if (!ok) qWarning("view %d: label %s throws %d det %lld recognised %d", v, r.label.c_str(), r.throws, r.determinant, int(r.recognised));
+        correct += ok;
+    }
+    QCOMPARE(correct, 200);
 }
 
 QTEST_GUILESS_MAIN(TstKnot)

@@ -264,6 +264,14 @@ KnotResult recogniseKnot(const std::vector<Vec3>& tIn, const Vec3& viewDirection
         }
     const int throws = singles + doubles;
     res.throws = throws;
+    // The determinant counts the throws; a contact cluster beyond that count is strands
+    // that only lie on each other (a tail settled across the loop, half wound round a
+    // leg: |writhe| 0.6-0.75 against 2.9 for a single throw), so the strongest clusters
+    // are the throws.
+    if (int(found.size()) > throws) {
+        std::sort(found.begin(), found.end(), [](const Cluster& a, const Cluster& b) { return std::abs(a.writhe) > std::abs(b.writhe); });
+        found.resize(throws);
+    }
     if (int(found.size()) != throws) {
         res.recognised = false;
         return res;
