@@ -162,6 +162,9 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
     w.lambda.resize(m);
     w.cp.resize(m);
     w.dx.resize(m + 1);
+    // Reciprocal rest lengths, once a call: the iterations below only multiply.
+    w.invRest.resize(m);
+    for (int e = 0; e < m; ++e) w.invRest[e] = 1.0 / rest[first + e];
     // The residual at x: edge vectors, C = (|d|^2 - l^2) / (2 l) (its gradient is d / l, and
     // |C| / l is the relative length error to first order), the max relative error and the
     // merit (sum of squared relative errors) over the edges that can move. False as soon
@@ -172,11 +175,11 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
         for (int e = 0; e < m; ++e) {
             const int i = first + e;
             w.d[e] = x[i + 1] - x[i];
-            const double l = rest[i];
-            const double c = (w.d[e].squaredNorm() - l * l) / (2.0 * l);
+            const double l = rest[i], il = w.invRest[e];
+            const double c = 0.5 * (w.d[e].squaredNorm() - l * l) * il;
             w.rhs[e] = c;
             if (invMass[i] + invMass[i + 1] <= 0) continue;
-            const double q = c / l;
+            const double q = c * il;
             maxErr = std::max(maxErr, std::abs(q));
             merit += q * q;
             if (!(merit < bound)) return false;
@@ -194,7 +197,7 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
         errThreeAgo = err2, err2 = err1, err1 = err;
         for (int e = 0; e < m; ++e) {
             const int i = first + e;
-            const double l = rest[i];
+            const double il = w.invRest[e];
             const double wsum = invMass[i] + invMass[i + 1];
             if (wsum <= 0) {
                 w.diag[e] = 1.0;
@@ -203,10 +206,10 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
                 continue;
             }
             // A tiny floor keeps collapsed edges (zero length) solvable.
-            w.diag[e] = wsum * std::max(w.d[e].squaredNorm() / (l * l), 1e-6);
+            w.diag[e] = wsum * std::max(w.d[e].squaredNorm() * (il * il), 1e-6);
             // Rows of edges whose both nodes are pinned carry no coupling.
             w.off[e] = e + 1 < m && invMass[i + 1] + invMass[i + 2] > 0
-                           ? -invMass[i + 1] * w.d[e].dot(w.d[e + 1]) / (l * rest[i + 1])
+                           ? -invMass[i + 1] * w.d[e].dot(w.d[e + 1]) * (il * w.invRest[e + 1])
                            : 0.0;
         }
         // Thomas algorithm; the matrix is symmetric positive definite.
@@ -229,8 +232,8 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
             const int i = first + e;
             Vec3 g = Vec3::Zero();
             if (invMass[i] > 0) {
-                if (e > 0) g += w.lambda[e - 1] * w.d[e - 1] / rest[i - 1];
-                if (e < m) g -= w.lambda[e] * w.d[e] / rest[i];
+                if (e > 0) g += (w.lambda[e - 1] * w.invRest[e - 1]) * w.d[e - 1];
+                if (e < m) g -= (w.lambda[e] * w.invRest[e]) * w.d[e];
             }
             w.dx[e] = -invMass[i] * g;
         }

@@ -11,7 +11,7 @@ namespace simcore::detail {
 
 struct ChainProjectionWork {
     std::vector<Vec3> d, dx;
-    std::vector<double> diag, off, rhs, lambda, cp;
+    std::vector<double> diag, off, rhs, lambda, cp, invRest;
 };
 
 // Nodes first..last (inclusive) of x, edge i joins i and i+1 with rest[i].
