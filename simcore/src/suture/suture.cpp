@@ -23,6 +23,11 @@ namespace {
 // 0.2 thread radii of penetration on a forceps jaw.)
 constexpr double kContactInvMassFactor = 1e-3;
 constexpr double kFinalContactInvMassFactor = 1e-3;
+// Relative edge-length error at which the projections between contact passes stop
+// (Newton's last iteration there, 1e-6 to 1e-12, would be undone by the next pass),
+// and that of every other projection.
+constexpr double kBetweenPassesTolerance = 1e-6;
+constexpr double kProjectionTolerance = 1e-11;
 
 Vec3 unitOr(const Vec3& v, const Vec3& fallback)
 {
@@ -872,7 +877,7 @@ struct Suture::Impl {
     // Nodes in contact weigh more in the length projection, so that it restores
     // the edges mostly by moving the free nodes and leaves contacts nearly as
     // the contact pass set them.
-    void projectAll(bool weighContacts, double factor = kContactInvMassFactor)
+    void projectAll(bool weighContacts, double factor = kContactInvMassFactor, double tolerance = kProjectionTolerance)
     {
         for (int p = 0; p < int(pieces.size()); ++p) {
             auto& pc = pieces[p];
@@ -882,7 +887,7 @@ struct Suture::Impl {
                     if (pc.contact[i]) pc.invMass[i] *= factor;
                 weighTautBridges(pc, factor);
             }
-            detail::projectChainLengths(pc.x, pc.rest, pc.invMass, 0, pc.nodeCount() - 1, work);
+            detail::projectChainLengths(pc.x, pc.rest, pc.invMass, 0, pc.nodeCount() - 1, work, 30, tolerance);
             if (!needleHeld(p)) rigidifyNeedle(pc);
         }
     }
@@ -910,12 +915,12 @@ struct Suture::Impl {
         }
         if (!surfaces.empty()) buildTriangleHashes();
         ++contactStep;  // the per-node triangle candidates are this step's
-        // Contact passes alternate with exact length projections, the nodes a pass
-        // touched weighted (kContactInvMassFactor). (Stopping the projections between
-        // the passes at 1e-6 saved 13 % of Newton's work in the benchmark but changed
-        // tst_knot_motion's mirrored throw: not kept.)
+        // Contact passes alternate with length projections, the nodes a pass touched
+        // weighted (kContactInvMassFactor). Those between the passes stop at
+        // kBetweenPassesTolerance: another pass and projection follow, and the last
+        // projection converges to kProjectionTolerance.
         for (int it = 0; it < def.contactIterations; ++it) {
-            projectAll(it > 0);
+            projectAll(it > 0, kContactInvMassFactor, kBetweenPassesTolerance);
             if (!anyContact()) break;
             for (auto& pc : pieces) pc.start2 = pc.x;
             contacts();
