@@ -6,7 +6,10 @@
 //     on the needle, forceps on the thread), four soft (through two vessel walls,
 //     draped over the forceps jaw and over a vessel), gravity, contact with both
 //     vessels' surfaces and the jaw, self-contact, knot recognition on the
-//     KnotSchedule (what a real step does: when the thread has moved).
+//     KnotSchedule (what a real step does: when the thread has moved). Since
+//     session 11 the thread is laid along its path first and the jaw sits beside
+//     the vessel, so all six constraints hold through the timed steps (before, both
+//     drapes let go in the set-up).
 //   full-knot-each-step: the same with recognition forced on every step.
 #include "bench_registry.h"
 
@@ -87,7 +90,12 @@ Row full(int steps, bool knotEveryStep, QString* note)
     Suture s(def, {-1.0, -0.4, 2.0}, {-1.0, 0.0, 0.0}, {0.0, 0.0, -1.0});
     s.setSurface(0, {&sl.positions, &vl.mesh.triangles, true});
     s.setSurface(1, {&sr.positions, &vr.mesh.triangles, true});
-    const CapsuleObstacle jaw{{-3.0, -1.0, 1.2}, {-3.0, 1.0, 1.2}, 0.12};
+    // The forceps jaw beside the left vessel, a little below its top, across the
+    // thread's way: the thread runs over the vessel's top, drops onto the jaw and hangs
+    // from it to the forceps below, so both drapes stay loaded (pulled into their
+    // surfaces, not away from them).
+    const Vec3 jawTop{-3.0, -1.2, 0.30 + 0.12 + 0.01};  // the thread's axis resting on it
+    const CapsuleObstacle jaw{{-3.6, -1.2, 0.30}, {-2.4, -1.2, 0.30}, 0.12};
     s.addCapsule(jaw);
 
     // Pierced faces: outer-wall triangles near the cut ends at the top of each vessel.
@@ -111,12 +119,30 @@ Row full(int steps, bool knotEveryStep, QString* note)
     const double sw = s.swageArc(0);
     // Along the thread from the needle: needle holder, wall of the right vessel,
     // wall of the left vessel, over the left vessel, over the forceps jaw, forceps.
+    // The thread is laid along that path first (sagging a little between the
+    // drapes), each constraint at the arc where the path reaches its point, so that
+    // no constraint starts far from the thread and both drapes start loaded.
     const int holder = s.graspNeedle({Vec3(1.5, -0.4, 3.0), Quat::Identity()});
-    s.pierce(0, sw + 3.0, {1, tr, third});
-    s.pierce(0, sw + 4.5, {0, tl, third});
-    s.drape(0, sw + 7.0, centre(sl, tl) + Vec3(-1.5, 0, 0.02), {0, 0, 1});
-    s.drape(0, sw + 10.0, Vec3(-3.0, 0.0, 1.2 + 0.12 + 0.01), {0, 0, 1});
-    const int forceps = s.grasp(0, sw + 14.0, {-5.0, 0.5, 2.5});
+    s.step(1e-3);  // the needle to the holder
+    const int first = s.needleEdgeCount(0);
+    const Vec3 pierceR = centre(sr, tr), pierceL = centre(sl, tl);
+    const Vec3 overVessel = pierceL + Vec3(-1.5, 0, 0.02);
+    const Vec3 forceps0{-3.4, -2.2, -1.6};
+    // Slack in every span, so that the hands' motion does not pull the thread taut
+    // between them (the stretch rule would lay the spans straight): the path bows
+    // out between each pair of constraints.
+    const Vec3 holderBow = pierceR + Vec3(0.8, 0.6, 1.2), gapDip = 0.5 * (pierceR + pierceL) + Vec3(0, 0.15, -0.25);
+    const Vec3 topBow = 0.5 * (pierceL + overVessel) + Vec3(0, 0.25, 0.15), sag = 0.5 * (overVessel + jawTop) + Vec3(0, 0, -0.35);
+    const Vec3 hangBow = 0.5 * (jawTop + forceps0) + Vec3(-0.6, 0.3, 0);
+    const std::vector<Vec3> path{holderBow, pierceR, gapDip, pierceL, topBow, overVessel, sag, jawTop, hangBow, forceps0, forceps0 + Vec3(0, 0, -5.0)};
+    s.setPositions(0, threadAlongPath(s.positions(0), s.restLengths(0), first, path));
+    std::vector<double> at{sw + (path[0] - s.positions(0)[first]).norm()};
+    for (std::size_t k = 1; k < path.size(); ++k) at.push_back(at.back() + (path[k] - path[k - 1]).norm());
+    s.pierce(0, at[1], {1, tr, third});
+    s.pierce(0, at[3], {0, tl, third});
+    s.drape(0, at[5], overVessel, {0, 0, 1});
+    s.drape(0, at[7], jawTop, {0, 0, 1});
+    const int forceps = s.grasp(0, at[9], forceps0);
     for (int k = 0; k < 200; ++k) s.step(1e-3);
 
     KnotParams kp;
@@ -126,7 +152,7 @@ Row full(int steps, bool knotEveryStep, QString* note)
         const double t = k * 1e-3;
         s.moveNeedle(holder, {Vec3(1.5 + 0.2 * std::sin(3 * t), -0.4, 3.0 + 0.2 * std::cos(2 * t)),
                               Quat(Eigen::AngleAxisd(0.2 * std::sin(t), Vec3::UnitZ()))});
-        s.moveHard(forceps, Vec3(-5.0 + 0.2 * std::sin(4 * t), 0.5, 2.5 + 0.1 * std::cos(3 * t)));
+        s.moveHard(forceps, forceps0 + Vec3(0.2 * std::sin(4 * t), 0.0, 0.1 * std::cos(3 * t)));
         s.step(1e-3);
         if (knotEveryStep || schedule.due(s.positions(0))) {
             const auto res = recogniseKnot(s.positions(0), Vec3(0, 0, 1), kp);
