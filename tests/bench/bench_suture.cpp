@@ -119,9 +119,9 @@ Row full(int steps, bool knotEveryStep, QString* note)
     const double sw = s.swageArc(0);
     // Along the thread from the needle: needle holder, wall of the right vessel,
     // wall of the left vessel, over the left vessel, over the forceps jaw, forceps.
-    // The thread is laid along that path first (sagging a little between the
-    // drapes), each constraint at the arc where the path reaches its point, so that
-    // no constraint starts far from the thread and both drapes start loaded.
+    // The thread is laid along that path first, each constraint at the arc where the
+    // path reaches its point, so that no constraint starts far from the thread and
+    // both drapes start loaded.
     const int holder = s.graspNeedle({Vec3(1.5, -0.4, 3.0), Quat::Identity()});
     s.step(1e-3);  // the needle to the holder
     const int first = s.needleEdgeCount(0);

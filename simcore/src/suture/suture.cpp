@@ -854,10 +854,11 @@ struct Suture::Impl {
     // the thread that a contact pass has pushed out onto the wall, a little further
     // than the bridge reaches. With light nodes between heavy anchors, Newton's linear
     // model bends the bridge sideways, which shortens it only to second order, and
-    // stalls: in the benchmark's `full` step twice a step, each time sending the run
-    // through the fallback sweeps. Weighted alike, the bridge and its anchors share
-    // the correction. Slack or longer bridges keep their light weight: weighting them
-    // too changed how knots tie (tst_knot_motion) and sag (tst_suture_gravity).
+    // stalls: about four times a step in the benchmark's `full` scene before session
+    // 11, each time sending the run through the fallback sweeps. Weighted alike, the
+    // bridge and its anchors share the correction. Slack or longer bridges keep their
+    // light weight: weighting them too changed how knots tie (tst_knot_motion) and
+    // sag (tst_suture_gravity).
     static constexpr int kBridgeNodes = 5;
     static constexpr double kBridgeTaut = 0.99;
     static void weighTautBridges(Piece& pc, double factor)
