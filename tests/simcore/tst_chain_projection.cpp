@@ -1,7 +1,8 @@
 // The suture's exact edge-length projection between two pinned nodes, in the three
 // regimes the thread meets: slack (follow-the-leader sweeps, then Newton), nearly
 // taut (a thread pulled almost straight through two holes: laid as a tent), and taut
-// beyond reach (no exact answer: straight and evenly stretched).
+// beyond reach (no exact answer: straight and evenly stretched); and with nodes locked
+// against obstacles' normals (NormalLocks), which slide over them but do not sink.
 #include "suture/chain_projection.h"
 
 #include <QtTest>
@@ -10,6 +11,7 @@
 
 using namespace simcore;
 using simcore::detail::ChainProjectionWork;
+using simcore::detail::NormalLocks;
 using simcore::detail::projectChainLengths;
 
 namespace {
@@ -60,6 +62,8 @@ private slots:
     void nearlyTautSpanMeetsEveryLength_data();
     void nearlyTautSpanMeetsEveryLength();
     void spanBeyondReachIsStraightAndEven();
+    void lockedNodesSlideOverTheirPlane();
+    void locksReplaceNearbyNormalsAndAddOthers();
 };
 
 void TstChainProjection::slackSpanMeetsEveryLength()
@@ -107,6 +111,70 @@ void TstChainProjection::spanBeyondReachIsStraightAndEven()
         const double stretch = (c.x[i + 1].x() - c.x[i].x()) / kEdge - 1.0;
         QVERIFY2(stretch > 0.005 && stretch < 0.02, qPrintable(QString("edge %1: %2").arg(i).arg(stretch)));
     }
+}
+
+// A slack span sagging through a floor z = 0, as after a gravity step, and a contact
+// pass that puts the nodes below it back on it, locked along +z. The projection must
+// meet every length while those nodes stay exactly on the floor (the next contact pass
+// has nothing to undo), and they must still slide along it.
+void TstChainProjection::lockedNodesSlideOverTheirPlane()
+{
+    Chain c = chainBetweenPins(0.8 * kEdges * kEdge);
+    for (int i = 0; i <= kEdges; ++i) c.x[i].z() = 0.3 - 0.32 * std::sin(M_PI * i / kEdges);  // pins 0.3 mm up
+    ChainProjectionWork w;
+    projectChainLengths(c.x, c.rest, c.invMass, 0, kEdges, w);
+    NormalLocks locks;
+    locks.reset(c.x.size());
+    std::vector<int> onFloor;
+    for (int i = 1; i < kEdges; ++i)
+        if (c.x[i].z() < 0.0) {
+            c.x[i].z() = 0.0;
+            locks.add(i, Vec3(0, 0, 2.0));  // any length
+            onFloor.push_back(i);
+        }
+    QVERIFY(onFloor.size() >= 8);
+    const Chain pushed = c;
+    Chain plain = c;
+    const double err = projectChainLengths(c.x, c.rest, c.invMass, 0, kEdges, w, 30, 1e-11, &locks);
+    QVERIFY2(err < 1e-11 && worstEdgeError(c) < 1e-10, qPrintable(QString::number(worstEdgeError(c))));
+    double slid = 0.0, sank = 0.0;
+    for (int i : onFloor) {
+        sank = std::max(sank, std::abs(c.x[i].z()));
+        slid = std::max(slid, (c.x[i] - pushed.x[i]).norm());
+    }
+    QVERIFY2(sank < 1e-15, qPrintable(QString::number(sank)));
+    QVERIFY2(slid > 1e-3, qPrintable(QString::number(slid)));  // they do move, along the floor
+    // Without the locks the same projection pulls those nodes back through the floor:
+    // the locks are what keeps them on it.
+    projectChainLengths(plain.x, plain.rest, plain.invMass, 0, kEdges, w);
+    double plainSank = 0.0;
+    for (int i : onFloor) plainSank = std::max(plainSank, -plain.x[i].z());
+    qInfo("%zu nodes on the floor: locked, furthest off it %.1e mm, furthest slid %.3f mm; unlocked, %.3f mm "
+          "through it",
+          onFloor.size(), sank, slid, plainSank);
+    QVERIFY2(plainSank > 1e-3, qPrintable(QString::number(plainSank)));
+}
+
+void TstChainProjection::locksReplaceNearbyNormalsAndAddOthers()
+{
+    NormalLocks l;
+    l.reset(1);
+    l.add(0, Vec3(0, 0, 1));
+    const Vec3 tilted(std::sin(0.3), 0, std::cos(0.3));  // 17 degrees round the same obstacle
+    l.add(0, 3.0 * tilted);
+    QCOMPARE(int(l.count[0]), 1);
+    QVERIFY((l.dir[0][0] - tilted).norm() < 1e-15);
+    QVERIFY(l.free(0, tilted).norm() < 1e-15);
+    l.add(0, Vec3(0, 1, 0));  // a second obstacle at right angles: a crease
+    QCOMPARE(int(l.count[0]), 2);
+    const Vec3 along = tilted.cross(Vec3(0, 1, 0)).normalized();
+    QVERIFY((l.free(0, along) - along).norm() < 1e-15);  // free along the crease
+    QVERIFY(l.free(0, Vec3(0, 1, 0)).norm() < 1e-15);
+    l.add(0, along);
+    QCOMPARE(int(l.count[0]), 3);
+    QVERIFY(l.free(0, Vec3(0.3, -0.2, 0.9)).norm() < 1e-15);  // held on every side
+    l.add(0, Vec3(1, 1, 1));
+    QCOMPARE(int(l.count[0]), 3);
 }
 
 QTEST_GUILESS_MAIN(TstChainProjection)

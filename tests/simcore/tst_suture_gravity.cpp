@@ -92,7 +92,10 @@ void TstSutureGravity::settlesOnForcepsWithoutPenetrating()
         resting += clear < 0.01;
     }
     qInfo("forceps: min clearance %.2e mm, %d nodes resting on the jaw", minClear, resting);
-    QVERIFY(minClear > -0.1 * r);  // not into the jaw by more than a tenth of the thread radius
+    // Not into the jaw by more than a thousandth of the thread radius (10 nm). Measured
+    // +1.2e-7 mm since the projection keeps contacts (NormalLocks, session 12); the
+    // thread sat 0.51 um (0.05 radii) inside before.
+    QVERIFY(minClear > -1e-3 * r);
     QVERIFY(resting >= 3);         // it does lie on the jaw
     // The part past the jaw hangs down on the far side.
     QVERIFY(x.back().z() < -2.0 && x.back().x() > 7.0);
@@ -137,7 +140,8 @@ void TstSutureGravity::settlesOnVesselWithoutPenetrating()
     }
     qInfo("vessel: min clearance %.2e mm, %d nodes resting on the vessel, deepest below the facet plane %.2e mm", minClear, resting, -minRadial);
     QVERIFY(minRadial > -r);  // the thread's centre line never goes through the wall
-    QVERIFY(minClear > -0.1 * r);
+    // Measured -7e-17 mm since session 12's contact locks; -6.5e-5 mm before.
+    QVERIFY(minClear > -1e-3 * r);
     QVERIFY(resting >= 5);
 }
 

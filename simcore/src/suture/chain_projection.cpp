@@ -151,8 +151,9 @@ void sweepRuns(std::vector<Vec3>& x, const std::vector<double>& rest, const std:
 }
 
 double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::vector<double>& invMass, int first, int last,
-              ChainProjectionWork& w, int maxIterations, double tolerance)
+              ChainProjectionWork& w, int maxIterations, double tolerance, const NormalLocks* locks)
 {
+    auto locked = [&](int i) { return locks && locks->count[i] > 0; };
     const int m = last - first;  // edges
     if (m <= 0) return 0.0;
     w.d.resize(m);
@@ -206,11 +207,23 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
                 continue;
             }
             // A tiny floor keeps collapsed edges (zero length) solvable.
-            w.diag[e] = wsum * std::max(w.d[e].squaredNorm() * (il * il), 1e-6);
+            if (!locked(i) && !locked(i + 1)) {
+                w.diag[e] = wsum * std::max(w.d[e].squaredNorm() * (il * il), 1e-6);
+            } else {
+                // a^T W a with W = w P at a locked node: only the free part of the edge
+                // direction moves its length.
+                const Vec3 a = w.d[e] * il;
+                const double q0 = locked(i) ? locks->free(i, a).squaredNorm() : a.squaredNorm();
+                const double q1 = locked(i + 1) ? locks->free(i + 1, a).squaredNorm() : a.squaredNorm();
+                w.diag[e] = std::max(invMass[i] * q0 + invMass[i + 1] * q1, 1e-6 * wsum);
+            }
             // Rows of edges whose both nodes are pinned carry no coupling.
-            w.off[e] = e + 1 < m && invMass[i + 1] + invMass[i + 2] > 0
-                           ? -invMass[i + 1] * w.d[e].dot(w.d[e + 1]) * (il * w.invRest[e + 1])
-                           : 0.0;
+            if (e + 1 < m && invMass[i + 1] + invMass[i + 2] > 0) {
+                const Vec3 de = locked(i + 1) ? locks->free(i + 1, w.d[e]) : w.d[e];
+                w.off[e] = -invMass[i + 1] * de.dot(w.d[e + 1]) * (il * w.invRest[e + 1]);
+            } else {
+                w.off[e] = 0.0;
+            }
         }
         // Thomas algorithm; the matrix is symmetric positive definite.
         double inv = 1.0 / w.diag[0];
@@ -235,7 +248,7 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
                 if (e > 0) g += (w.lambda[e - 1] * w.invRest[e - 1]) * w.d[e - 1];
                 if (e < m) g -= (w.lambda[e] * w.invRest[e]) * w.d[e];
             }
-            w.dx[e] = -invMass[i] * g;
+            w.dx[e] = -invMass[i] * (locked(i) ? locks->free(i, g) : g);
         }
         // Far from the constraint set (a collapsed average) the full Newton step
         // can overshoot: backtrack on the merit. Each try moves x from the last
@@ -259,9 +272,48 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
 
 }  // namespace
 
-double projectChainLengths(std::vector<Vec3>& x, const std::vector<double>& rest, const std::vector<double>& invMass,
-                           int first, int last, ChainProjectionWork& w, int maxIterations, double tolerance)
+// Normals closer than 30 degrees to a lock replace it (see NormalLocks::add).
+constexpr double kSameNormal = 0.866;
+
+void NormalLocks::add(int i, const Vec3& n)
 {
+    const double len = n.norm();
+    if (!(len > 0.0)) return;
+    const Vec3 u = n / len;
+    // A node sliding over a curved obstacle is put back along a slightly different
+    // normal in each pass: that replaces the old direction rather than locking a
+    // second one (two nearly parallel locks would pin the node). Only normals at a
+    // real angle to every lock so far (a crease, a second obstacle) add one.
+    auto& d = dir[i];
+    int k = 0;
+    while (k < count[i] && std::abs(d[k].dot(u)) < kSameNormal) ++k;
+    if (k == count[i]) {
+        if (count[i] == 3) return;
+        ++count[i];
+    }
+    // Direction k becomes u; the others are made orthogonal to it again.
+    d[k] = u;
+    std::swap(d[0], d[k]);
+    int kept = 1;
+    for (int j = 1; j < count[i]; ++j) {
+        Vec3 v = d[j];
+        for (int q = 0; q < kept; ++q) v -= d[q].dot(v) * d[q];
+        const double vl = v.norm();
+        if (vl > 1e-3) d[kept++] = v / vl;
+    }
+    count[i] = std::uint8_t(kept);
+}
+
+bool NormalLocks::any() const
+{
+    return std::any_of(count.begin(), count.end(), [](std::uint8_t c) { return c > 0; });
+}
+
+double projectChainLengths(std::vector<Vec3>& x, const std::vector<double>& rest, const std::vector<double>& invMass,
+                           int first, int last, ChainProjectionWork& w, int maxIterations, double tolerance,
+                           const NormalLocks* locks)
+{
+    if (locks && !locks->any()) locks = nullptr;
     // Each run between pinned nodes on its own: pinned nodes do not move, so the runs
     // are independent, and one that stalls no longer cuts the others' line searches or
     // sends them through the fallback.
@@ -270,10 +322,10 @@ double projectChainLengths(std::vector<Vec3>& x, const std::vector<double>& rest
         int b = a + 1;
         while (b < last && invMass[b] > 0) ++b;
         if (b > a + 1 || invMass[a] > 0 || invMass[b] > 0) {
-            double err = newton(x, rest, invMass, a, b, w, std::min(maxIterations, 20), tolerance);
+            double err = newton(x, rest, invMass, a, b, w, std::min(maxIterations, 20), tolerance, locks);
             if (err >= tolerance) {
                 sweepRuns(x, rest, invMass, a, b, false, tolerance);
-                err = newton(x, rest, invMass, a, b, w, maxIterations, tolerance);
+                err = newton(x, rest, invMass, a, b, w, maxIterations, tolerance, locks);
             }
             worst = std::max(worst, err);
         }

@@ -4,6 +4,7 @@
 // mass times its transpose is tridiagonal, so each Newton step is one O(n) solve).
 #include <simcore/math/vec.h>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -14,9 +15,34 @@ struct ChainProjectionWork {
     std::vector<double> diag, off, rhs, lambda, cp, invRest;
 };
 
+// Directions along which a node may not move in the projection: the normals of the
+// obstacles a contact pass has put it against. The projection then slides it over
+// them (the node's mobility is its inverse mass times the projector onto the
+// directions' orthogonal complement), so it cannot press it back in, and J W J^T
+// stays tridiagonal.
+struct NormalLocks {
+    std::vector<std::uint8_t> count;       // per node, 0..3
+    std::vector<std::array<Vec3, 3>> dir;  // orthonormal, count[i] of them
+    void reset(std::size_t nodes)
+    {
+        count.assign(nodes, 0);
+        dir.resize(nodes);
+    }
+    // Locks the direction of n (any length): it replaces a lock within 30 degrees of
+    // it (the same obstacle, a little further round), else adds one, up to three.
+    void add(int i, const Vec3& n);
+    bool any() const;
+    Vec3 free(int i, Vec3 v) const
+    {
+        for (int k = 0; k < count[i]; ++k) v -= dir[i][k].dot(v) * dir[i][k];
+        return v;
+    }
+};
+
 // Nodes first..last (inclusive) of x, edge i joins i and i+1 with rest[i].
 // invMass[i] == 0 pins node i. Returns the final max relative length error.
 double projectChainLengths(std::vector<Vec3>& x, const std::vector<double>& rest, const std::vector<double>& invMass,
-                           int first, int last, ChainProjectionWork& w, int maxIterations = 30, double tolerance = 1e-11);
+                           int first, int last, ChainProjectionWork& w, int maxIterations = 30, double tolerance = 1e-11,
+                           const NormalLocks* locks = nullptr);
 
 }  // namespace simcore::detail

@@ -28,6 +28,9 @@ constexpr double kFinalContactInvMassFactor = 1e-3;
 // and that of every other projection.
 constexpr double kBetweenPassesTolerance = 1e-6;
 constexpr double kProjectionTolerance = 1e-11;
+// A contact pass that moves no node further than this (relative to the diameter) has
+// nothing left for another projection and pass to do.
+constexpr double kSettled = 1e-6;
 
 Vec3 unitOr(const Vec3& v, const Vec3& fallback)
 {
@@ -38,6 +41,7 @@ Vec3 unitOr(const Vec3& v, const Vec3& fallback)
 struct Piece {
     std::vector<Vec3> x, vel, xOld, fwd, start, start2;
     std::vector<std::uint8_t> contact;  // this step's contact pass touched the node
+    detail::NormalLocks locks;          // the obstacle normals it was put against
     std::vector<double> rest, arc, baseInvMass, invMass;
     std::vector<std::uint8_t> pinned;
     bool needle = false;
@@ -554,11 +558,13 @@ struct Suture::Impl {
             if (outside0 && dir.dot(n0) < 0) dir = n0;  // crossed the axis within the step
             x = q + R * dir;
             pc.contact[i] = 1;
+            pc.locks.add(i, dir);
         } else if (outside0) {
             const auto sweep = closestSegmentSegment(x0, x, cp.a, cp.b);
             if (sweep.distance < R && (x - q).dot(n0) < 0) {  // passed right through
                 x = q + R * n0;
                 pc.contact[i] = 1;
+                pc.locks.add(i, n0);
             }
         }
     }
@@ -579,6 +585,7 @@ struct Suture::Impl {
             if (closestPointTriangle(onPlane, a, b, c).distance < 1e-9 * (1.0 + r)) {
                 x += (r - d) * nt;
                 pc.contact[i] = 1;
+                pc.locks.add(i, nt);
                 return;
             }
         }
@@ -587,8 +594,10 @@ struct Suture::Impl {
         if (std::abs(d) >= r) return;
         const auto h = closestPointTriangle(x, a, b, c);
         if (h.distance >= r) return;
-        x = h.point + r * ((x - h.point).dot(nt) >= 0 ? unitOr(x - h.point, nt) : nt);
+        const Vec3 n = (x - h.point).dot(nt) >= 0 ? unitOr(x - h.point, nt) : nt;
+        x = h.point + r * n;
         pc.contact[i] = 1;
+        pc.locks.add(i, n);
     }
 
     void contacts()
@@ -600,7 +609,11 @@ struct Suture::Impl {
                 Vec3& x = pc.x[i];
                 for (const auto& pl : planes) {
                     const double dist = (x - pl.point).dot(pl.normal);
-                    if (dist < r) x += (r - dist) * pl.normal, pc.contact[i] = 1;
+                    if (dist < r) {
+                        x += (r - dist) * pl.normal;
+                        pc.contact[i] = 1;
+                        pc.locks.add(i, pl.normal);
+                    }
                 }
                 for (const auto& cp : capsules) capsuleContact(pc, i, cp, r);
             }
@@ -888,7 +901,15 @@ struct Suture::Impl {
                     if (pc.contact[i]) pc.invMass[i] *= factor;
                 weighTautBridges(pc, factor);
             }
-            detail::projectChainLengths(pc.x, pc.rest, pc.invMass, 0, pc.nodeCount() - 1, work, 30, tolerance);
+            // Nodes a contact pass put against an obstacle slide over it but are not
+            // pressed back in (NormalLocks). The locks can leave the edges no placement
+            // at all: a thread pulled tight round a jaw between two pins is only
+            // shortened by a way into the jaw. Then the plain projection, as before the
+            // locks: the next contact pass puts it back out.
+            const double err = detail::projectChainLengths(pc.x, pc.rest, pc.invMass, 0, pc.nodeCount() - 1, work, 30, tolerance,
+                                                           weighContacts ? &pc.locks : nullptr);
+            if (weighContacts && err >= tolerance)
+                detail::projectChainLengths(pc.x, pc.rest, pc.invMass, 0, pc.nodeCount() - 1, work, 30, tolerance);
             if (!needleHeld(p)) rigidifyNeedle(pc);
         }
     }
@@ -911,6 +932,7 @@ struct Suture::Impl {
         for (auto& pc : pieces) {
             pc.start = pc.x;
             pc.contact.assign(pc.x.size(), 0);
+            pc.locks.reset(pc.x.size());
             for (int i = 0; i < pc.nodeCount(); ++i)
                 if (!pc.pinned[i]) pc.x[i] += keep * pc.vel[i] + g;
         }
@@ -929,7 +951,7 @@ struct Suture::Impl {
             double moved = 0.0;
             for (auto& pc : pieces)
                 for (int i = 0; i < pc.nodeCount(); ++i) moved = std::max(moved, (pc.x[i] - pc.start2[i]).squaredNorm());
-            if (moved == 0.0) break;
+            if (moved <= kSettled * kSettled * def.diameter_mm * def.diameter_mm) break;
         }
         projectAll(true, kFinalContactInvMassFactor);
         for (auto& pc : pieces)
