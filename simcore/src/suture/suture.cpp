@@ -104,8 +104,10 @@ struct Suture::Impl {
     std::vector<double> scratchCum;
     std::vector<std::uint8_t> scratchInStretch;
     std::vector<std::array<Vec3, 2>> triBox;           // per surface: box of its hashed (grown) triangles
+    std::vector<std::array<Vec3, 2>> capsuleBoxes;     // per capsule: its box grown by the contact distance
+    std::vector<std::uint64_t> triBuild;               // per surface: count of its hash's builds
     struct NodeTriangles {
-        std::uint64_t step = 0;         // contactStep the candidates were taken in
+        std::uint64_t build = 0;        // the hash build (triBuild) the candidates came from
         Vec3 lo, hi;                    // mm, the box they were queried with
         std::vector<std::int32_t> tris;
     };
@@ -603,6 +605,15 @@ struct Suture::Impl {
     void contacts()
     {
         const double r = 0.5 * def.diameter_mm;
+        // A node whose path this step (previous to current position) stays outside a
+        // capsule's box grown by the contact distance can neither be in it nor have
+        // passed through it: most of the thread is nowhere near a jaw.
+        capsuleBoxes.resize(capsules.size());
+        for (std::size_t k = 0; k < capsules.size(); ++k) {
+            const auto& cp = capsules[k];
+            const Vec3 grow = Vec3::Constant(cp.radius + r);
+            capsuleBoxes[k] = {cp.a.cwiseMin(cp.b) - grow, cp.a.cwiseMax(cp.b) + grow};
+        }
         for (auto& pc : pieces)
             for (int i = 0; i < pc.nodeCount(); ++i) {
                 if (pc.pinned[i]) continue;
@@ -615,7 +626,12 @@ struct Suture::Impl {
                         pc.locks.add(i, pl.normal);
                     }
                 }
-                for (const auto& cp : capsules) capsuleContact(pc, i, cp, r);
+                for (std::size_t k = 0; k < capsules.size(); ++k) {
+                    const auto& box = capsuleBoxes[k];
+                    const Vec3 lo = x.cwiseMin(pc.xOld[i]), hi = x.cwiseMax(pc.xOld[i]);
+                    if ((lo.array() > box[1].array()).any() || (hi.array() < box[0].array()).any()) continue;
+                    capsuleContact(pc, i, capsules[k], r);
+                }
             }
         for (int sidx = 0; sidx < int(surfaces.size()); ++sidx) {
             const auto& ref = surfaces[sidx];
@@ -635,19 +651,29 @@ struct Suture::Impl {
                     const Vec3 lo = pc.xOld[i].cwiseMin(pc.x[i]) - ext, hi = pc.xOld[i].cwiseMax(pc.x[i]) + ext;
                     // Most of the thread is nowhere near a given vessel.
                     if ((lo.array() > box[1].array()).any() || (hi.array() < box[0].array()).any()) continue;
-                    // Candidates from the hash, queried with the box grown by a
-                    // radius and kept for the step's later contact passes while
-                    // the node's swept box stays inside it.
+                    // Candidates from the hash, queried with the box grown by two
+                    // radii and kept, for the step's later contact passes and the
+                    // following steps, while the node's swept box stays inside it and
+                    // the hash is not rebuilt: until then the hash holds every
+                    // triangle's box as built, grown by more than the triangle has
+                    // moved since, so the same query would give the same candidates.
                     NodeTriangles& nt = cache[i];
-                    if (nt.step != contactStep || (lo.array() < nt.lo.array()).any() || (hi.array() > nt.hi.array()).any()) {
-                        nt.step = contactStep;
-                        nt.lo = lo - ext;
-                        nt.hi = hi + ext;
+                    if (nt.build != triBuild[sidx] || (lo.array() < nt.lo.array()).any() || (hi.array() > nt.hi.array()).any()) {
+                        nt.build = triBuild[sidx];
+                        nt.lo = lo - 2.0 * ext;
+                        nt.hi = hi + 2.0 * ext;
                         nt.tris.clear();
                         ++stampClock;
+                        const auto& snap = triSnapshot[sidx];
+                        const Vec3 pad = Vec3::Constant(triMargin[sidx]);
                         hash.query(nt.lo, nt.hi, [&](std::int32_t t) {
                             if (triStamp[sidx][t] == stampClock) return;
                             triStamp[sidx][t] = stampClock;
+                            // The cell's other triangles: only those whose box as hashed
+                            // (at the build, grown by the margin) meets the query box.
+                            const Vec3 &a = snap[T[t][0]], &b = snap[T[t][1]], &c = snap[T[t][2]];
+                            const Vec3 tlo = a.cwiseMin(b).cwiseMin(c) - pad, thi = a.cwiseMax(b).cwiseMax(c) + pad;
+                            if ((tlo.array() > nt.hi.array()).any() || (thi.array() < nt.lo.array()).any()) return;
                             nt.tris.push_back(t);
                         });
                     }
@@ -678,6 +704,7 @@ struct Suture::Impl {
         triMargin.resize(surfaces.size(), 0.0);
         triBox.resize(surfaces.size(), {Vec3::Zero(), Vec3::Zero()});
         triCache.resize(surfaces.size());
+        triBuild.resize(surfaces.size(), 0);
         for (auto& c : triCache) c.resize(pieces.size());
         for (int sidx = 0; sidx < int(surfaces.size()); ++sidx) {
             const auto& ref = surfaces[sidx];
@@ -698,6 +725,7 @@ struct Suture::Impl {
             triMargin[sidx] = 0.1 * cell;
             const Vec3 pad = Vec3::Constant(triMargin[sidx]);
             triHash[sidx].reset(cell, 2 * T.size());
+            ++triBuild[sidx];
             triStamp[sidx].assign(T.size(), 0);
             triNormal[sidx].assign(T.size(), Vec3::UnitZ());
             triNormalStep[sidx].assign(T.size(), 0);
@@ -937,7 +965,7 @@ struct Suture::Impl {
                 if (!pc.pinned[i]) pc.x[i] += keep * pc.vel[i] + g;
         }
         if (!surfaces.empty()) buildTriangleHashes();
-        ++contactStep;  // the per-node triangle candidates are this step's
+        ++contactStep;  // the triangle normals are this step's
         // Contact passes alternate with length projections, the nodes a pass touched
         // weighted (kContactInvMassFactor). Those between the passes stop at
         // kBetweenPassesTolerance: another pass and projection follow, and the last
@@ -1186,6 +1214,9 @@ void Suture::setSurface(int surface, const SurfaceRef& ref)
     if (surface < 0) throw DefinitionError("Suture.setSurface", "surface index must be >= 0");
     if (int(d->surfaces.size()) <= surface) d->surfaces.resize(surface + 1);
     d->surfaces[surface] = ref;
+    // Another mesh (or the same one moved) gets its hash, and the candidate lists taken
+    // from the old one, rebuilt at the next contact pass.
+    if (surface < int(d->triSnapshot.size())) d->triSnapshot[surface].clear();
 }
 void Suture::addCapsule(const CapsuleObstacle& c) { d->capsules.push_back(c); }
 void Suture::addPlane(const PlaneObstacle& p)
