@@ -5,14 +5,17 @@
 // against obstacles' normals (NormalLocks), which slide over them but do not sink.
 #include "suture/chain_projection.h"
 
+#include <Eigen/Dense>
 #include <QtTest>
 
 #include <cmath>
+#include <random>
 
 using namespace simcore;
 using simcore::detail::ChainProjectionWork;
 using simcore::detail::NormalLocks;
 using simcore::detail::projectChainLengths;
+using simcore::detail::solveTridiagonal;
 
 namespace {
 
@@ -62,6 +65,7 @@ private slots:
     void nearlyTautSpanMeetsEveryLength_data();
     void nearlyTautSpanMeetsEveryLength();
     void spanBeyondReachIsStraightAndEven();
+    void tridiagonalSolveMatchesDense();
     void lockedNodesSlideOverTheirPlane();
     void locksReplaceNearbyNormalsAndAddOthers();
 };
@@ -111,6 +115,36 @@ void TstChainProjection::spanBeyondReachIsStraightAndEven()
         const double stretch = (c.x[i + 1].x() - c.x[i].x()) / kEdge - 1.0;
         QVERIFY2(stretch > 0.005 && stretch < 0.02, qPrintable(QString("edge %1: %2").arg(i).arg(stretch)));
     }
+}
+
+// The twisted (both ends toward the middle) elimination against a dense LDLT, on
+// random symmetric positive definite systems of every size up to 39 rows, some with a
+// decoupled row (an edge between two pins).
+void TstChainProjection::tridiagonalSolveMatchesDense()
+{
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    double worst = 0.0;
+    for (int m = 1; m < 40; ++m)
+        for (int rep = 0; rep < 10; ++rep) {
+            std::vector<double> diag(m), off(m, 0.0), rhs(m), cp(m), lambda(m);
+            for (int e = 0; e < m; ++e) {
+                diag[e] = 2.1 + std::abs(u(rng));
+                off[e] = e + 1 < m && !(rep == 3 && e == m / 2) ? u(rng) : 0.0;
+                rhs[e] = u(rng);
+            }
+            Eigen::MatrixXd a = Eigen::MatrixXd::Zero(m, m);
+            Eigen::VectorXd b(m);
+            for (int e = 0; e < m; ++e) {
+                a(e, e) = diag[e];
+                if (e + 1 < m) a(e, e + 1) = a(e + 1, e) = off[e];
+                b[e] = rhs[e];
+            }
+            const Eigen::VectorXd x = a.ldlt().solve(b);
+            solveTridiagonal(diag.data(), off.data(), rhs.data(), cp.data(), lambda.data(), m);
+            for (int e = 0; e < m; ++e) worst = std::max(worst, std::abs(lambda[e] - x[e]) / (1.0 + std::abs(x[e])));
+        }
+    QVERIFY2(worst < 1e-13, qPrintable(QString::number(worst)));
 }
 
 // A slack span sagging through a floor z = 0, as after a gravity step, and a contact

@@ -150,45 +150,6 @@ void sweepRuns(std::vector<Vec3>& x, const std::vector<double>& rest, const std:
     }
 }
 
-// The symmetric positive definite tridiagonal system (diagonal diag, off[e] joining
-// rows e and e + 1) solved for lambda, by elimination from both ends toward a middle
-// row (a twisted factorization). The two eliminations are independent chains of
-// divisions, which the processor overlaps: a one-way Thomas sweep waits for each
-// division in turn, and that wait was most of a Newton iteration. cp is scratch.
-void solveTridiagonal(const double* diag, const double* off, const double* rhs, double* cp, double* lambda, int m)
-{
-    // A singular row (a free node between two pins, both edges in one line: no motion
-    // of it changes their lengths to first order) would give an infinite step; such a
-    // row keeps only its own diagonal.
-    auto pivot = [&](double b, int e) { return b > 1e-9 * diag[e] ? b : diag[e]; };
-    const int k = (m - 1) / 2;  // the middle row: k rows above it, m - 1 - k below
-    int top = 0, bottom = m - 1;
-    auto eliminateTop = [&](int e) {  // row e from above: cp[e] couples it to e + 1
-        const double inv = 1.0 / pivot(e > 0 ? diag[e] - off[e - 1] * cp[e - 1] : diag[e], e);
-        cp[e] = off[e] * inv;
-        lambda[e] = (rhs[e] - (e > 0 ? off[e - 1] * lambda[e - 1] : 0.0)) * inv;
-    };
-    auto eliminateBottom = [&](int e) {  // row e from below: cp[e] couples it to e - 1
-        const double inv = 1.0 / pivot(e < m - 1 ? diag[e] - off[e] * cp[e + 1] : diag[e], e);
-        cp[e] = off[e - 1] * inv;
-        lambda[e] = (rhs[e] - (e < m - 1 ? off[e] * lambda[e + 1] : 0.0)) * inv;
-    };
-    for (; top < k && bottom > k; ++top, --bottom) {
-        eliminateTop(top);
-        eliminateBottom(bottom);
-    }
-    for (; top < k; ++top) eliminateTop(top);
-    for (; bottom > k; --bottom) eliminateBottom(bottom);
-    double piv = diag[k], r = rhs[k];
-    if (k > 0) piv -= off[k - 1] * cp[k - 1], r -= off[k - 1] * lambda[k - 1];
-    if (k < m - 1) piv -= off[k] * cp[k + 1], r -= off[k] * lambda[k + 1];
-    lambda[k] = r / pivot(piv, k);
-    for (int up = k - 1, down = k + 1; up >= 0 || down < m; --up, ++down) {
-        if (up >= 0) lambda[up] -= cp[up] * lambda[up + 1];
-        if (down < m) lambda[down] -= cp[down] * lambda[down - 1];
-    }
-}
-
 double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::vector<double>& invMass, int first, int last,
               ChainProjectionWork& w, int maxIterations, double tolerance, const NormalLocks* locks)
 {
@@ -296,6 +257,37 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
 }
 
 }  // namespace
+
+void solveTridiagonal(const double* diag, const double* off, const double* rhs, double* cp, double* lambda, int m)
+{
+    auto pivot = [&](double b, int e) { return b > 1e-9 * diag[e] ? b : diag[e]; };
+    const int k = (m - 1) / 2;  // the middle row: k rows above it, m - 1 - k below
+    int top = 0, bottom = m - 1;
+    auto eliminateTop = [&](int e) {  // row e from above: cp[e] couples it to e + 1
+        const double inv = 1.0 / pivot(e > 0 ? diag[e] - off[e - 1] * cp[e - 1] : diag[e], e);
+        cp[e] = off[e] * inv;
+        lambda[e] = (rhs[e] - (e > 0 ? off[e - 1] * lambda[e - 1] : 0.0)) * inv;
+    };
+    auto eliminateBottom = [&](int e) {  // row e from below: cp[e] couples it to e - 1
+        const double inv = 1.0 / pivot(e < m - 1 ? diag[e] - off[e] * cp[e + 1] : diag[e], e);
+        cp[e] = off[e - 1] * inv;
+        lambda[e] = (rhs[e] - (e < m - 1 ? off[e] * lambda[e + 1] : 0.0)) * inv;
+    };
+    for (; top < k && bottom > k; ++top, --bottom) {
+        eliminateTop(top);
+        eliminateBottom(bottom);
+    }
+    for (; top < k; ++top) eliminateTop(top);
+    for (; bottom > k; --bottom) eliminateBottom(bottom);
+    double piv = diag[k], r = rhs[k];
+    if (k > 0) piv -= off[k - 1] * cp[k - 1], r -= off[k - 1] * lambda[k - 1];
+    if (k < m - 1) piv -= off[k] * cp[k + 1], r -= off[k] * lambda[k + 1];
+    lambda[k] = r / pivot(piv, k);
+    for (int up = k - 1, down = k + 1; up >= 0 || down < m; --up, ++down) {
+        if (up >= 0) lambda[up] -= cp[up] * lambda[up + 1];
+        if (down < m) lambda[down] -= cp[down] * lambda[down - 1];
+    }
+}
 
 // Normals closer than 30 degrees to a lock replace it (see NormalLocks::add).
 constexpr double kSameNormal = 0.866;

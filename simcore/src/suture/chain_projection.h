@@ -39,6 +39,15 @@ struct NormalLocks {
     }
 };
 
+// The symmetric positive definite tridiagonal system of m rows (diagonal diag, off[e]
+// joining rows e and e + 1) solved for lambda, by elimination from both ends toward a
+// middle row (a twisted factorization): its two chains of divisions are independent,
+// and the processor overlaps them, where a one-way Thomas sweep waits for each
+// division in turn (most of a Newton iteration's time). A row whose pivot vanishes (a
+// free node between two pins, both edges in one line) keeps its own diagonal instead
+// of giving an infinite step. cp is m doubles of scratch.
+void solveTridiagonal(const double* diag, const double* off, const double* rhs, double* cp, double* lambda, int m);
+
 // Nodes first..last (inclusive) of x, edge i joins i and i+1 with rest[i].
 // invMass[i] == 0 pins node i. Returns the final max relative length error.
 double projectChainLengths(std::vector<Vec3>& x, const std::vector<double>& rest, const std::vector<double>& invMass,
