@@ -39,7 +39,7 @@ Vec3 unitOr(const Vec3& v, const Vec3& fallback)
 }
 
 struct Piece {
-    std::vector<Vec3> x, vel, xOld, fwd, start, start2;
+    std::vector<Vec3> x, vel, xOld, fwd, bwd, start, start2;
     std::vector<std::uint8_t> contact;  // this step's contact pass touched the node
     detail::NormalLocks locks;          // the obstacle normals it was put against
     std::vector<double> rest, arc, baseInvMass, invMass;
@@ -492,21 +492,28 @@ struct Suture::Impl {
             int b = a;
             while (b + 1 < n && !pc.pinned[b + 1]) ++b;
             const bool left = a > 0, right = b < n - 1;
-            if (left)
-                for (int i = a; i <= b; ++i)
-                    pc.fwd[i] = (left && i == a ? pc.x[a - 1] : pc.fwd[i - 1])
-                                + pc.rest[i - 1] * unitOr(pc.xOld[i] - (i == a ? pc.x[a - 1] : pc.fwd[i - 1]),
-                                                          pc.xOld[i] - pc.xOld[i - 1]);
-            if (right) {
-                Vec3 lead = pc.x[b + 1];
-                for (int i = b; i >= a; --i) {
-                    const Vec3 q = lead + pc.rest[i] * unitOr(pc.xOld[i] - lead, pc.xOld[i] - pc.xOld[i + 1]);
-                    pc.x[i] = left ? Vec3(0.5 * (pc.fwd[i] + q)) : q;
-                    lead = q;
+            // Each follower moves to edge length along the line to its old position.
+            auto down = [&](int i, const Vec3& lead) -> Vec3 {  // from the leader above (i - 1)
+                return lead + pc.rest[i - 1] * unitOr(pc.xOld[i] - lead, pc.xOld[i] - pc.xOld[i - 1]);
+            };
+            auto up = [&](int i, const Vec3& lead) -> Vec3 {  // from the leader below (i + 1)
+                return lead + pc.rest[i] * unitOr(pc.xOld[i] - lead, pc.xOld[i] - pc.xOld[i + 1]);
+            };
+            if (left && right) {
+                // Both propagations in one loop, then their average: the two chains of
+                // square roots are independent, and the processor overlaps them.
+                pc.bwd.resize(n);
+                Vec3 fromAbove = pc.x[a - 1], fromBelow = pc.x[b + 1];
+                for (int k = 0; k <= b - a; ++k) {
+                    fromAbove = pc.fwd[a + k] = down(a + k, fromAbove);
+                    fromBelow = pc.bwd[b - k] = up(b - k, fromBelow);
                 }
-                twoSided |= left;
-            } else {
-                for (int i = a; i <= b; ++i) pc.x[i] = pc.fwd[i];
+                for (int i = a; i <= b; ++i) pc.x[i] = 0.5 * (pc.fwd[i] + pc.bwd[i]);
+                twoSided = true;
+            } else if (left) {
+                for (int i = a; i <= b; ++i) pc.x[i] = down(i, pc.x[i - 1]);
+            } else if (right) {
+                for (int i = b; i >= a; --i) pc.x[i] = up(i, pc.x[i + 1]);
             }
             a = b + 1;
         }
