@@ -40,7 +40,7 @@ struct SutureDef {
     // 4 pi mu U / ln(7.4 / Re), mu = 1e-3 Pa s, against the buoyant weight
     // (1140 - 1005) kg/m^3 * g * pi d^2 / 4), mm/s, >= 0.
     double sinkSpeed_mm_per_s = 0.0;
-    int contactIterations = 4;         // contact / length alternations per step (>= 1)
+    int contactIterations = 4;         // most contact / length alternations per step (>= 1); they stop once a pass moves nothing
     // Soft constraints let go when the thread leaves them: pierce when the thread
     // end passes the hole, drape when the thread pulls away from the object.
     double drapeReleaseCosine = 0.2;   // release a drape when the thread's pull points this far out of its surface, dimensionless
