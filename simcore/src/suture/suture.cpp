@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <string>
 
@@ -720,6 +721,9 @@ struct Suture::Impl {
             const auto& T = *ref.triangles;
             auto& snap = triSnapshot[sidx];
             if (snap.size() == P.size() && triStamp[sidx].size() == T.size()) {
+                // A vessel the tissue stage did not solve this step (most steps) has
+                // not changed a bit: one memcmp instead of a distance per node.
+                if (std::memcmp(P.data(), snap.data(), P.size() * sizeof(Vec3)) == 0) continue;
                 const double m2 = triMargin[sidx] * triMargin[sidx];
                 bool moved = false;
                 for (std::size_t k = 0; k < P.size() && !moved; ++k) moved = (P[k] - snap[k]).squaredNorm() > m2;
