@@ -978,9 +978,10 @@ struct Suture::Impl {
         if (!surfaces.empty()) buildTriangleHashes();
         ++contactStep;  // the triangle normals are this step's
         // Contact passes alternate with length projections, the nodes a pass touched
-        // weighted (kContactInvMassFactor). Those between the passes stop at
-        // kBetweenPassesTolerance: another pass and projection follow, and the last
-        // projection converges to kProjectionTolerance.
+        // weighted (kContactInvMassFactor) and locked along their obstacles' normals.
+        // Those between the passes stop at kBetweenPassesTolerance: another pass and
+        // projection follow, and the last projection converges to kProjectionTolerance.
+        // With the locks the second pass rarely has anything left to move (kSettled).
         for (int it = 0; it < def.contactIterations; ++it) {
             projectAll(it > 0, kContactInvMassFactor, kBetweenPassesTolerance);
             if (!anyContact()) break;
