@@ -10,6 +10,9 @@
 // Each case runs the motion from 20 starts (the laid one and 19 with the short end's
 // hand moved by a nanometre) and asks for the throw from at least 15, never a wrong
 // label (session 11: one start alone is decided by round-off one time in twenty).
+// Every run counts the times the thread passes through itself (thread_crossings.h):
+// since session 13 it is known that each tied run does, so the throw is not yet a
+// throw made by motion alone (an expected failure, docs/suture.md, Known defects).
 // Exploration (the `explore` case, skipped unless KM_SET is set):
 //   KM_SET="key=value,..."  other knobs (keys and defaults: knobs() below; `jitter`
 //                           and `seed` move the short end's hand's start by round-off-sized amounts)
@@ -33,6 +36,7 @@
 #include <string>
 
 #include "suture_test_util.h"
+#include "thread_crossings.h"
 
 using namespace simcore;
 
@@ -48,7 +52,7 @@ Knobs knobs(const char* set = nullptr)
         {"slack", 0.3},  {"pull_h", 0.3}, {"wind", -1},    {"wind2", -1},  {"coil_s", 1.0},     {"move_s", 0.5},
         {"pull_s", 1.0}, {"settle", 1.0}, {"grav", 0},     {"throws", 1},  {"wraps", 1},        {"wraps2", 1},
         {"knot_h", 0.15}, {"hold", 0.2},  {"pre_x", 1.5},  {"pre_z", 1.5}, {"mirror", 0},       {"sink", 0.0},
-        {"grav_after", 0}, {"jitter", 0},   {"seed", 1}};
+        {"grav_after", 0}, {"jitter", 0},   {"seed", 1},     {"crossings", 0}};
     if (set) {
         std::string s(set);
         for (std::size_t pos = 0; pos < s.size();) {
@@ -99,6 +103,7 @@ struct TieOutcome {
     std::map<std::string, int> views;     // "label throws handedness" over 200 random views
     int trefoilClosures = 0;              // of 676, swage to short end
     double loop_mm = 0;                   // the recogniser's loop (the 11 mm stitch under the floor included)
+    int crossings = -1;                   // times the thread passed through itself (-1: not counted)
 };
 
 TieOutcome tie(Knobs P)
@@ -158,8 +163,13 @@ TieOutcome tie(Knobs P)
     FILE* dump = std::getenv("KM_DUMP") ? std::fopen(std::getenv("KM_DUMP"), "w") : nullptr;
     int stepNo = 0;
     double prevEdge = 0;
+    // Counting crossings costs a pair search a step: only where asked (`crossings`).
+    const bool countCrossings = P["crossings"] > 0;
+    test::ThreadCrossings crossings(def.diameter_mm);
+    if (countCrossings) crossings.update(s.positions(0));
     auto after = [&] {
         t += 1e-3;
+        if (countCrossings) crossings.update(s.positions(0), t, trace);
         maxEdge = std::max(maxEdge, test::maxRelativeEdgeError(s));
         if (trace && maxEdge > 1e-6 && prevEdge <= 1e-6) std::printf("  edge error %.1e first at t=%.3f\n", maxEdge, t);
         prevEdge = maxEdge;
@@ -297,6 +307,7 @@ TieOutcome tie(Knobs P)
     const auto& x = s.positions(0);
     TieOutcome out;
     out.maxEdgeError = maxEdge;
+    out.crossings = countCrossings ? crossings.total() : -1;
     out.trefoilClosures = closuresOfDeterminant(std::vector<Vec3>(x.begin() + first, x.end()), 3);
     std::mt19937_64 rng(7);
     std::normal_distribution<double> g(0.0, 1.0);
@@ -315,6 +326,7 @@ void print(const TieOutcome& o)
 {
     for (const auto& [l, n] : o.views) qInfo("  %s: %d/200", l.c_str(), n);
     qInfo("  trefoil closures %d/676, loop %.2f mm, edge error %.1e", o.trefoilClosures, o.loop_mm, o.maxEdgeError);
+    if (o.crossings >= 0) qInfo("  the thread passed through itself %d times", o.crossings);
 }
 
 // The motion from the start as laid and from kStarts - 1 starts whose short-end hand
@@ -331,6 +343,8 @@ struct StartsOutcome {
     double maxEdgeError = 0;      // over every step of every run
     int minTrefoilClosures = 676; // over the runs with the expected label
     int maxTrefoilClosures = 0;   // over all runs
+    int crossed = 0;              // runs in which the thread passed through itself
+    int labelledAndCrossed = 0;   // of those, runs with the expected label
 };
 
 StartsOutcome tieFromStarts(Knobs P, const QString& expected)
@@ -339,12 +353,15 @@ StartsOutcome tieFromStarts(Knobs P, const QString& expected)
     for (int k = 0; k < kStarts; ++k) {
         P["jitter"] = k == 0 ? 0.0 : 1e-6;
         P["seed"] = k;
+        P["crossings"] = 1;
         const TieOutcome o = tie(P);
+        out.crossed += o.crossings > 0;
         out.maxEdgeError = std::max(out.maxEdgeError, o.maxEdgeError);
         out.maxTrefoilClosures = std::max(out.maxTrefoilClosures, o.trefoilClosures);
         const QString label = o.views.size() == 1 ? QString::fromStdString(o.views.begin()->first) : QString();
         if (label == expected) {
             ++out.withLabel;
+            out.labelledAndCrossed += o.crossings > 0;
             out.minTrefoilClosures = std::min(out.minTrefoilClosures, o.trefoilClosures);
         } else if (label == "none 0") {
             ++out.none;
@@ -354,9 +371,9 @@ StartsOutcome tieFromStarts(Knobs P, const QString& expected)
         }
     }
     qInfo("  %d of %d starts '%s', %d 'none 0', %d other; edge error %.1e; trefoil closures: fewest of a run with the "
-          "label %d, most of any run %d (of 676)",
+          "label %d, most of any run %d (of 676); the thread passed through itself in %d runs, %d of them with the label",
           out.withLabel, kStarts, qPrintable(expected), out.none, out.other, out.maxEdgeError, out.minTrefoilClosures,
-          out.maxTrefoilClosures);
+          out.maxTrefoilClosures, out.crossed, out.labelledAndCrossed);
     return out;
 }
 
@@ -403,6 +420,12 @@ void TstKnotMotion::tiesASingleThrowOfEitherHand()
     } else {
         QVERIFY2(o.withLabel >= kMustTie, qPrintable(QString("%1 of %2 starts tied").arg(o.withLabel).arg(kStarts)));
         QVERIFY(o.minTrefoilClosures >= 600);
+        // A throw must come from the motion, not from the thread passing through
+        // itself. Measured (session 13): in every tied run the needle, turned on its
+        // great circle during the pull, passes through the long end (t = 2.76 s);
+        // without that crossing the motion ties nothing.
+        QEXPECT_FAIL("", "the needle passes through the long end during the pull (docs/suture.md, Known defects)", Continue);
+        QCOMPARE(o.labelledAndCrossed, 0);
     }
 }
 
@@ -426,6 +449,8 @@ void TstKnotMotion::theThrowHoldsUnderGravity()
     QVERIFY(o.maxEdgeError < 1e-6);
     QCOMPARE(o.other, 0);
     QVERIFY2(o.withLabel >= kMustTie, qPrintable(QString("%1 of %2 starts held").arg(o.withLabel).arg(kStarts)));
+    QEXPECT_FAIL("", "the needle passes through the long end during the pull (docs/suture.md, Known defects)", Continue);
+    QCOMPARE(o.labelledAndCrossed, 0);
 }
 
 void TstKnotMotion::explore()

@@ -16,6 +16,8 @@
 #include <cstdlib>
 #include <random>
 
+#include "thread_crossings.h"
+
 using namespace simcore;
 
 namespace {
@@ -76,6 +78,7 @@ struct TieRun {
     double shortGraspArc = -1;       // mm from the needle tip where the wound instrument took the thread
     double threadLength = 0;         // mm, needle tip to the tail's end (rest lengths)
     int workHeldNode = -1;           // thread node nearest the working hand just before its last release
+    int crossings = 0;               // times the thread passed through itself
 };
 
 // Turns of the thread (from node `from` to node `to`) about the line through
@@ -128,6 +131,7 @@ TieRun tie(const KnotTyingDef& def, double duration_s = 0.0)
     const double lastRelease = pilot.releasedAt_s(n - 1);
     const double woundAt = def.move_s + def.descend_s + def.jaw_s + def.lift_s + def.throws[0].wraps * def.wrap_s;
     bool wound = false;
+    test::ThreadCrossings crossings(scene.suture->suture.diameter_mm);
     sim.setEventSink([&](const StepContext& ctx, std::span<const SimEvent> added) {
         for (const auto& e : added) {
             r.grasps += e.type == "grasp";
@@ -142,6 +146,7 @@ TieRun tie(const KnotTyingDef& def, double duration_s = 0.0)
         for (const auto& on : nodes)
             if (on.name == "suture") x = &on.positions;
         if (!x) return;
+        r.crossings += crossings.update(*x, ctx.time_s, verbose());
         if (rest.empty()) {
             for (std::size_t i = 0; i + 1 < x->size(); ++i) rest.push_back(((*x)[i + 1] - (*x)[i]).norm());
             for (double l : rest) r.threadLength += l;
@@ -423,6 +428,15 @@ void TstKnotTying::tiesASingleThrow()
     QVERIFY2(r.threadLength - r.shortGraspArc < 0.15,
              qPrintable(QString("short end taken %1 mm from its end").arg(r.threadLength - r.shortGraspArc)));
     QVERIFY2(r.maxEdgeError < 1e-6, qPrintable(QString("edge error %1").arg(r.maxEdgeError)));
+    // Self-contact must keep the strands apart, or the throw is decided by where the
+    // thread went through itself. Measured (session 13): three crossings while the
+    // wound jaws reach for the short end (t = 2.74-2.89 s), the long end's free part
+    // through its standing part and through the stitch: each contact pass puts the
+    // pair a diameter apart and the length projection after it pulls them back to a
+    // quarter of that (self-contact is not locked), until they cross.
+    qInfo("the thread passed through itself %d times", r.crossings);
+    QEXPECT_FAIL("", "the length projection undoes self-contact (docs/suture.md, Known defects)", Continue);
+    QCOMPARE(r.crossings, 0);
     std::mt19937_64 rng(4242);
     std::normal_distribution<double> g(0.0, 1.0);
     int knotted = 0, correct = 0;
