@@ -2,8 +2,11 @@
 // regimes the thread meets: slack (follow-the-leader sweeps, then Newton), nearly
 // taut (a thread pulled almost straight through two holes: laid as a tent), and taut
 // beyond reach (no exact answer: straight and evenly stretched); and with nodes locked
-// against obstacles' normals (NormalLocks), which slide over them but do not sink.
+// against obstacles' normals (NormalLocks), which slide over them but do not sink;
+// and with pair rows (PairRows), which keep two touching strands of the chain apart.
 #include "suture/chain_projection.h"
+
+#include <simcore/math/closest_points.h>
 
 #include <Eigen/Dense>
 #include <QtTest>
@@ -14,6 +17,7 @@
 using namespace simcore;
 using simcore::detail::ChainProjectionWork;
 using simcore::detail::NormalLocks;
+using simcore::detail::PairRows;
 using simcore::detail::projectChainLengths;
 using simcore::detail::solveTridiagonal;
 
@@ -45,7 +49,7 @@ Chain chainBetweenPins(double dist)
 double worstEdgeError(const Chain& c)
 {
     double e = 0.0;
-    for (int i = 0; i < kEdges; ++i) e = std::max(e, std::abs((c.x[i + 1] - c.x[i]).norm() / c.rest[i] - 1.0));
+    for (std::size_t i = 0; i < c.rest.size(); ++i) e = std::max(e, std::abs((c.x[i + 1] - c.x[i]).norm() / c.rest[i] - 1.0));
     return e;
 }
 
@@ -68,6 +72,8 @@ private slots:
     void tridiagonalSolveMatchesDense();
     void lockedNodesSlideOverTheirPlane();
     void locksReplaceNearbyNormalsAndAddOthers();
+    void pairRowPushesTouchingStrandsBackApart();
+    void pairRowThatWouldPullIsLetGo();
 };
 
 void TstChainProjection::slackSpanMeetsEveryLength()
@@ -209,6 +215,91 @@ void TstChainProjection::locksReplaceNearbyNormalsAndAddOthers()
     QVERIFY(l.free(0, Vec3(0.3, -0.2, 0.9)).norm() < 1e-15);  // held on every side
     l.add(0, Vec3(1, 1, 1));
     QCOMPARE(int(l.count[0]), 3);
+}
+
+namespace {
+
+// A hairpin: the chain runs out along x and back 0.02 mm (a diameter) beside itself,
+// both ends pinned. Lower edge 4 and upper edge 15 touch; their pair row holds the
+// closest points' separation along -y at the diameter.
+constexpr double kDiameter = 0.02;  // mm
+
+struct Hairpin {
+    Chain c;
+    PairRows rows;
+};
+
+Hairpin hairpin()
+{
+    Hairpin h;
+    for (int i = 0; i <= 10; ++i) h.c.x.emplace_back(0.1 * i, 0.0, 0.0);
+    for (int k = 1; k <= 10; ++k) h.c.x.emplace_back(1.05 - 0.1 * k, kDiameter, 0.0);
+    for (std::size_t i = 0; i + 1 < h.c.x.size(); ++i) h.c.rest.push_back((h.c.x[i + 1] - h.c.x[i]).norm());
+    h.c.invMass.assign(h.c.x.size(), 1.0);
+    h.c.invMass.front() = h.c.invMass.back() = 0.0;
+    PairRows::Row row;
+    row.node = {4, 5, 15, 16};
+    row.w = {0.25, 0.75, -0.25, -0.75};  // x = 0.475 on both edges
+    row.n = Vec3(0, -1, 0);              // from the upper edge to the lower
+    row.target = kDiameter;
+    h.rows.rows.push_back(row);
+    return h;
+}
+
+double pairDistance(const Chain& c) { return closestSegmentSegment(c.x[4], c.x[5], c.x[15], c.x[16]).distance; }
+
+// What the row holds: the separation along its normal of its material points.
+double rowSeparation(const Chain& c, const PairRows::Row& r)
+{
+    double g = 0.0;
+    for (int q = 0; q < 4; ++q) g += r.w[q] * r.n.dot(c.x[r.node[q]]);
+    return g;
+}
+
+// The upper strand pressed 0.015 mm into the lower one (as a projection that does not
+// keep self-contact leaves it), lengths broken at the dent's ends. With the row the
+// projection puts it back out to the diameter and meets every length; without it the
+// lengths are met with the strands still inside each other.
+void pushDent(Chain& c, double dy)
+{
+    for (int i = 14; i <= 17; ++i) c.x[i].y() += dy;
+}
+
+}  // namespace
+
+void TstChainProjection::pairRowPushesTouchingStrandsBackApart()
+{
+    Hairpin h = hairpin();
+    pushDent(h.c, -0.015);
+    Chain plain = h.c;
+    ChainProjectionWork w;
+    const double err = projectChainLengths(h.c.x, h.c.rest, h.c.invMass, 0, int(h.c.x.size()) - 1, w, 30, 1e-11, nullptr, &h.rows);
+    projectChainLengths(plain.x, plain.rest, plain.invMass, 0, int(plain.x.size()) - 1, w);
+    qInfo("strands %.6f mm apart with the row, %.6f mm without (diameter %.3f)", pairDistance(h.c), pairDistance(plain), kDiameter);
+    QVERIFY2(err < 1e-11 && worstEdgeError(h.c) < 1e-10, qPrintable(QString::number(worstEdgeError(h.c))));
+    // The row's points are held at the diameter along its normal exactly; the edges'
+    // closest points have slid a little since, so their distance is a little less.
+    QVERIFY2(std::abs(rowSeparation(h.c, h.rows.rows[0]) - kDiameter) < 1e-12, qPrintable(QString::number(rowSeparation(h.c, h.rows.rows[0]))));
+    QVERIFY2(pairDistance(h.c) > 0.99 * kDiameter, qPrintable(QString::number(pairDistance(h.c))));
+    QVERIFY2(pairDistance(plain) < 0.75 * kDiameter, qPrintable(QString::number(pairDistance(plain))));
+}
+
+// Pulled 0.03 mm away instead, the lengths draw the dent part of the way back: the
+// row would have to pull the strands together to hold its diameter, so it is let go
+// and the projection is the one without it.
+void TstChainProjection::pairRowThatWouldPullIsLetGo()
+{
+    Hairpin h = hairpin();
+    pushDent(h.c, 0.03);
+    Chain plain = h.c;
+    ChainProjectionWork w;
+    projectChainLengths(h.c.x, h.c.rest, h.c.invMass, 0, int(h.c.x.size()) - 1, w, 30, 1e-11, nullptr, &h.rows);
+    projectChainLengths(plain.x, plain.rest, plain.invMass, 0, int(plain.x.size()) - 1, w);
+    double apart = 0.0;
+    for (std::size_t i = 0; i < h.c.x.size(); ++i) apart = std::max(apart, (h.c.x[i] - plain.x[i]).norm());
+    qInfo("strands %.4f mm apart; furthest node from the projection without the row %.1e mm", pairDistance(h.c), apart);
+    QVERIFY2(pairDistance(h.c) > 1.2 * kDiameter, qPrintable(QString::number(pairDistance(h.c))));
+    QVERIFY2(apart < 1e-12, qPrintable(QString::number(apart)));
 }
 
 QTEST_GUILESS_MAIN(TstChainProjection)

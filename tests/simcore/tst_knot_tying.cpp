@@ -429,13 +429,11 @@ void TstKnotTying::tiesASingleThrow()
              qPrintable(QString("short end taken %1 mm from its end").arg(r.threadLength - r.shortGraspArc)));
     QVERIFY2(r.maxEdgeError < 1e-6, qPrintable(QString("edge error %1").arg(r.maxEdgeError)));
     // Self-contact must keep the strands apart, or the throw is decided by where the
-    // thread went through itself. Measured (session 13): three crossings while the
-    // wound jaws reach for the short end (t = 2.74-2.89 s), the long end's free part
-    // through its standing part and through the stitch: each contact pass puts the
-    // pair a diameter apart and the length projection after it pulls them back to a
-    // quarter of that (self-contact is not locked), until they cross.
+    // thread went through itself. Before session 13's pair rows the length projection
+    // pulled touching strands back to a quarter of a diameter after every contact
+    // pass, and this run crossed three times while the wound jaws reached for the
+    // short end (t = 2.74-2.89 s) and tied nothing.
     qInfo("the thread passed through itself %d times", r.crossings);
-    QEXPECT_FAIL("", "the length projection undoes self-contact (docs/suture.md, Known defects)", Continue);
     QCOMPARE(r.crossings, 0);
     std::mt19937_64 rng(4242);
     std::normal_distribution<double> g(0.0, 1.0);
@@ -446,12 +444,12 @@ void TstKnotTying::tiesASingleThrow()
         const KnotResult k = recogniseKnot(r.thread, dir);
         correct += k.label == "single" && k.throws == 1 && k.recognised;
     }
-    // The whole thread closes to a trefoil today, but only with the long end's free
-    // part (below), and that trefoil comes and goes with the projection's last
-    // digits and the thread slipping between the closed jaws (docs/suture.md, Knot
-    // tying): it is reported, not asserted, so that it cannot hold back a better
-    // projection or jaw contact. The throw part below is the real test.
-    qInfo("whole thread knotted (det 3) from %d of 200 views", knotted);
+    // Since session 13 the whole thread is a single throw from every view, tied without
+    // a crossing (before, it was unknotted, or a trefoil that a crossing made). It is a
+    // knot of the long end's free part too (below): tied with the slack the working
+    // hand's circle trails round the jaws, not a throw round the short end alone.
+    qInfo("whole thread knotted (det 3) from %d of 200 views, recognised as a single from %d", knotted, correct);
+    QCOMPARE(correct, 200);
     // Where the knot is: the thread from the node the working hand held to the
     // short end, closed the same way. A throw tied around the short end is a
     // trefoil there too; a knot that needs the long end's free part (which
@@ -484,8 +482,6 @@ void TstKnotTying::tiesASingleThrow()
     QEXPECT_FAIL("", "the trefoil needs the long end's free part behind the working hand: no throw around the short end (docs/suture.md, Knot tying)",
                  Continue);
     QCOMPARE(throwKnotted, 200);
-    QEXPECT_FAIL("", "no throw around the short end, so no throw cluster and no 'single' (docs/suture.md, Knot tying)", Continue);
-    QCOMPARE(correct, 200);
 }
 
 // A stage whose stitch runs under the surface (SutureObjectDef::path_mm): the

@@ -1,5 +1,7 @@
 #include "chain_projection.h"
 
+#include <Eigen/Cholesky>
+
 #include <algorithm>
 #include <cmath>
 
@@ -150,12 +152,125 @@ void sweepRuns(std::vector<Vec3>& x, const std::vector<double>& rest, const std:
     }
 }
 
+// The pair rows join the length rows of one Newton iteration: J W J^T = [T B; B^T D],
+// T the tridiagonal of the lengths (already factored into w.lambda = T^-1 r). By the
+// Schur complement on the rows, S = D - B^T T^-1 B (one tridiagonal solve per row)
+// gives the rows' multipliers mu, and then lambda = T^-1 (r - B mu); w.hx gets each
+// node's share of J_rows^T mu. Rows of w.active only; a node of a row that is outside
+// [first, last] or pinned stays where it is.
+void addPairRows(const std::vector<Vec3>& x, const std::vector<double>& invMass, int first, int last, const NormalLocks* locks,
+                 const PairRows& pairs, ChainProjectionWork& w)
+{
+    const int m = last - first, k = int(w.active.size());
+    auto moves = [&](int i) { return i >= first && i <= last && invMass[i] > 0; };
+    auto mobile = [&](int i, const Vec3& v) -> Vec3 { return invMass[i] * (locks && locks->count[i] > 0 ? locks->free(i, v) : v); };
+    // B's columns have at most eight nonzeros (the edges at a row's four nodes): kept as
+    // lists, so that B^T T^-1 B costs k^2 times eight, not k^2 times the run's length.
+    w.ycol.resize(std::size_t(m) * k);
+    w.scratch.assign(m, 0.0);
+    w.bnz.resize(std::size_t(k) * 8);
+    w.bnzCount.assign(k, 0);
+    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(k, k);
+    Eigen::VectorXd r2(k);
+    for (int c = 0; c < k; ++c) {
+        const auto& row = pairs.rows[w.active[c]];
+        double* b = w.scratch.data();
+        auto touch = [&](int e, double v) {
+            b[e] += v;
+            auto* nz = &w.bnz[std::size_t(c) * 8];
+            int& n = w.bnzCount[c];
+            int j = 0;
+            while (j < n && nz[j].first != e) ++j;
+            if (j == n) nz[n++] = {e, 0.0};
+        };
+        double g = -row.target;
+        for (int q = 0; q < 4; ++q) {
+            const int i = row.node[q];
+            g += row.w[q] * row.n.dot(x[i]);
+            if (!moves(i)) continue;
+            const Vec3 wv = mobile(i, row.w[q] * row.n);
+            // J_e is -d_e/l_e at node e and +d_e/l_e at node e + 1.
+            if (i > first) touch(i - 1 - first, w.invRest[i - 1 - first] * w.d[i - 1 - first].dot(wv));
+            if (i < last) touch(i - first, -w.invRest[i - first] * w.d[i - first].dot(wv));
+            for (int c2 = c; c2 < k; ++c2) {
+                const auto& row2 = pairs.rows[w.active[c2]];
+                for (int q2 = 0; q2 < 4; ++q2)
+                    if (row2.node[q2] == i) S(c, c2) += row2.w[q2] * row2.n.dot(wv);
+            }
+        }
+        r2(c) = g;
+        solveTridiagonal(w.diag.data(), w.off.data(), b, w.cp.data(), &w.ycol[std::size_t(c) * m], m);
+        auto* nz = &w.bnz[std::size_t(c) * 8];
+        for (int j = 0; j < w.bnzCount[c]; ++j) {
+            nz[j].second = b[nz[j].first];
+            b[nz[j].first] = 0.0;
+        }
+    }
+    for (int c = 0; c < k; ++c) {
+        const auto* nz = &w.bnz[std::size_t(c) * 8];
+        for (int c2 = c; c2 < k; ++c2) {
+            const double* y = &w.ycol[std::size_t(c2) * m];
+            double bty = 0.0;
+            for (int j = 0; j < w.bnzCount[c]; ++j) bty += nz[j].second * y[nz[j].first];
+            S(c, c2) -= bty;
+            S(c2, c) = S(c, c2);
+        }
+        double bty0 = 0.0;
+        for (int j = 0; j < w.bnzCount[c]; ++j) bty0 += nz[j].second * w.lambda[nz[j].first];
+        r2(c) -= bty0;
+        // Two rows on nearly the same nodes and normal are nearly dependent: a small
+        // diagonal keeps S solvable and shares their demand.
+        S(c, c) += 1e-9 * (1.0 + std::abs(S(c, c)));
+    }
+    // Contact pushes, it does not pull: a row whose multiplier would hold its pair
+    // together (mu > 0 moves the first edge toward the second) is let go, and the
+    // others are solved again (a few rounds of an active set).
+    Eigen::VectorXd mu = S.ldlt().solve(r2);
+    std::vector<char> on(k, 1);
+    for (int round = 0; round < 4; ++round) {
+        bool changed = false;
+        for (int c = 0; c < k; ++c)
+            if (on[c] && mu(c) > 0) on[c] = 0, changed = true;
+        if (!changed) break;
+        Eigen::MatrixXd Sa = S;
+        Eigen::VectorXd ra = r2;
+        for (int c = 0; c < k; ++c)
+            if (!on[c]) {
+                Sa.row(c).setZero();
+                Sa.col(c).setZero();
+                Sa(c, c) = 1.0;
+                ra(c) = 0.0;
+            }
+        mu = Sa.ldlt().solve(ra);
+    }
+    for (int c = 0; c < k; ++c) {
+        const double* y = &w.ycol[std::size_t(c) * m];
+        for (int e = 0; e < m; ++e) w.lambda[e] -= y[e] * mu(c);
+    }
+    std::fill(w.hx.begin(), w.hx.end(), Vec3::Zero());
+    for (int c = 0; c < k; ++c) {
+        const auto& row = pairs.rows[w.active[c]];
+        for (int q = 0; q < 4; ++q)
+            if (moves(row.node[q])) w.hx[row.node[q] - first] += (mu(c) * row.w[q]) * row.n;
+    }
+}
+
 double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::vector<double>& invMass, int first, int last,
-              ChainProjectionWork& w, int maxIterations, double tolerance, const NormalLocks* locks)
+              ChainProjectionWork& w, int maxIterations, double tolerance, const NormalLocks* locks, const PairRows* pairs)
 {
     auto locked = [&](int i) { return locks && locks->count[i] > 0; };
     const int m = last - first;  // edges
     if (m <= 0) return 0.0;
+    // Pair rows with a node that moves in this run; their other nodes stay where they are.
+    auto moves = [&](int i) { return i >= first && i <= last && invMass[i] > 0; };
+    w.active.clear();
+    if (pairs)
+        for (int r = 0; r < int(pairs->rows.size()); ++r) {
+            const auto& row = pairs->rows[r];
+            if (moves(row.node[0]) || moves(row.node[1]) || moves(row.node[2]) || moves(row.node[3])) w.active.push_back(r);
+        }
+    const int k = int(w.active.size());
+    w.hx.assign(k > 0 ? m + 1 : 0, Vec3::Zero());
     w.d.resize(m);
     w.diag.resize(m);
     w.off.resize(m);
@@ -191,7 +306,8 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
     residual(1e300, merit0, err);
     double errThreeAgo = 1e300, err1 = 1e300, err2 = 1e300;
     for (int it = 0; it <= maxIterations; ++it) {
-        if (err < tolerance || it == maxIterations) break;
+        // With pair rows, one iteration at least: the lengths may be met while a row is not.
+        if ((err < tolerance && (k == 0 || it > 0)) || it == maxIterations) break;
         // Stalled (an infeasible or badly conditioned set): stop spending
         // iterations; the caller's fallback takes over.
         if (it >= kStallIterations && err > kStallRatio * errThreeAgo) break;
@@ -226,6 +342,7 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
             }
         }
         solveTridiagonal(w.diag.data(), w.off.data(), w.rhs.data(), w.cp.data(), w.lambda.data(), m);
+        if (k > 0) addPairRows(x, invMass, first, last, locks, *pairs, w);
         // dx = -W J^T lambda; J^T lambda at node i = lambda_{i-1} d_{i-1}/l_{i-1} - lambda_i d_i/l_i.
         for (int e = 0; e <= m; ++e) {
             const int i = first + e;
@@ -233,6 +350,7 @@ double newton(std::vector<Vec3>& x, const std::vector<double>& rest, const std::
             if (invMass[i] > 0) {
                 if (e > 0) g += (w.lambda[e - 1] * w.invRest[e - 1]) * w.d[e - 1];
                 if (e < m) g -= (w.lambda[e] * w.invRest[e]) * w.d[e];
+                if (k > 0) g += w.hx[e];
             }
             w.dx[e] = -invMass[i] * (locked(i) ? locks->free(i, g) : g);
         }
@@ -328,9 +446,10 @@ bool NormalLocks::any() const
 
 double projectChainLengths(std::vector<Vec3>& x, const std::vector<double>& rest, const std::vector<double>& invMass,
                            int first, int last, ChainProjectionWork& w, int maxIterations, double tolerance,
-                           const NormalLocks* locks)
+                           const NormalLocks* locks, const PairRows* pairs)
 {
     if (locks && !locks->any()) locks = nullptr;
+    if (pairs && pairs->rows.empty()) pairs = nullptr;
     // Each run between pinned nodes on its own: pinned nodes do not move, so the runs
     // are independent, and one that stalls no longer cuts the others' line searches or
     // sends them through the fallback.
@@ -339,10 +458,10 @@ double projectChainLengths(std::vector<Vec3>& x, const std::vector<double>& rest
         int b = a + 1;
         while (b < last && invMass[b] > 0) ++b;
         if (b > a + 1 || invMass[a] > 0 || invMass[b] > 0) {
-            double err = newton(x, rest, invMass, a, b, w, std::min(maxIterations, 20), tolerance, locks);
+            double err = newton(x, rest, invMass, a, b, w, std::min(maxIterations, 20), tolerance, locks, pairs);
             if (err >= tolerance) {
                 sweepRuns(x, rest, invMass, a, b, false, tolerance);
-                err = newton(x, rest, invMass, a, b, w, maxIterations, tolerance, locks);
+                err = newton(x, rest, invMass, a, b, w, maxIterations, tolerance, locks, pairs);
             }
             worst = std::max(worst, err);
         }

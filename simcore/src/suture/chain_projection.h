@@ -6,13 +6,18 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace simcore::detail {
 
 struct ChainProjectionWork {
-    std::vector<Vec3> d, dx;
+    std::vector<Vec3> d, dx, hx;
     std::vector<double> diag, off, rhs, lambda, cp, invRest;
+    std::vector<int> active;                      // rows of PairRows with a node that moves in this run
+    std::vector<double> ycol, scratch;            // T^-1 B column-major (edges x rows); one column of B
+    std::vector<std::pair<int, double>> bnz;      // B's nonzeros, eight slots a row
+    std::vector<int> bnzCount;
 };
 
 // Directions along which a node may not move in the projection: the normals of the
@@ -39,6 +44,21 @@ struct NormalLocks {
     }
 };
 
+// Linear rows the projection keeps exactly: sum_k w[k] * n . x[node[k]] = target.
+// A self-contact pair is one row (its two edges' closest points, barycentric weights
+// +a0, +a1, -b0, -b1, the pair's normal, the diameter): the projection slides the
+// strands along each other but cannot pull them back into each other, and a
+// projection that starts inside (after the fallback sweeps) puts them back out.
+struct PairRows {
+    struct Row {
+        std::array<int, 4> node{};
+        std::array<double, 4> w{};
+        Vec3 n = Vec3::UnitZ();
+        double target = 0.0;
+    };
+    std::vector<Row> rows;
+};
+
 // The symmetric positive definite tridiagonal system of m rows (diagonal diag, off[e]
 // joining rows e and e + 1) solved for lambda, by elimination from both ends toward a
 // middle row (a twisted factorization): its two chains of divisions are independent,
@@ -52,6 +72,6 @@ void solveTridiagonal(const double* diag, const double* off, const double* rhs, 
 // invMass[i] == 0 pins node i. Returns the final max relative length error.
 double projectChainLengths(std::vector<Vec3>& x, const std::vector<double>& rest, const std::vector<double>& invMass,
                            int first, int last, ChainProjectionWork& w, int maxIterations = 30, double tolerance = 1e-11,
-                           const NormalLocks* locks = nullptr);
+                           const NormalLocks* locks = nullptr, const PairRows* pairs = nullptr);
 
 }  // namespace simcore::detail

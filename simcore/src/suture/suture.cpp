@@ -43,6 +43,7 @@ struct Piece {
     std::vector<Vec3> x, vel, xOld, fwd, bwd, start, start2;
     std::vector<std::uint8_t> contact;  // this step's contact pass touched the node
     detail::NormalLocks locks;          // the obstacle normals it was put against
+    detail::PairRows pairRows;          // the self-contacts the projection keeps this step
     std::vector<double> rest, arc, baseInvMass, invMass;
     std::vector<std::uint8_t> pinned;
     bool needle = false;
@@ -895,6 +896,19 @@ struct Suture::Impl {
         pa.contact[e + 1] |= wa1 > 0;
         pb.contact[f] |= wb0 > 0;
         pb.contact[f + 1] |= wb1 > 0;
+        if (&pa == &pb) {
+            // The projections keep the pair where this pass put it (the latest pass's
+            // normal and weights replace an earlier one of the step).
+            detail::PairRows::Row row;
+            row.node = {e, e + 1, f, f + 1};
+            row.w = {a0, a1, -b0, -b1};
+            row.n = nrm;
+            row.target = dia;
+            auto& rows = pa.pairRows.rows;
+            auto same = std::find_if(rows.begin(), rows.end(), [&](const auto& r) { return r.node[0] == e && r.node[2] == f; });
+            if (same != rows.end()) *same = row;
+            else rows.push_back(row);
+        }
     }
 
     bool anyContact() const { return selfContact || !capsules.empty() || !planes.empty() || !surfaces.empty(); }
@@ -941,12 +955,14 @@ struct Suture::Impl {
                 weighTautBridges(pc, factor);
             }
             // Nodes a contact pass put against an obstacle slide over it but are not
-            // pressed back in (NormalLocks). The locks can leave the edges no placement
-            // at all: a thread pulled tight round a jaw between two pins is only
-            // shortened by a way into the jaw. Then the plain projection, as before the
-            // locks: the next contact pass puts it back out.
+            // pressed back in (NormalLocks), and strands it put against each other are
+            // kept apart (PairRows: without them the projections pulled touching strands
+            // back into each other until they crossed, session 13). The locks and rows
+            // can leave the edges no placement at all: a thread pulled tight round a jaw
+            // between two pins is only shortened by a way into the jaw. Then the plain
+            // projection, as before the locks: the next contact pass puts it back out.
             const double err = detail::projectChainLengths(pc.x, pc.rest, pc.invMass, 0, pc.nodeCount() - 1, work, 30, tolerance,
-                                                           weighContacts ? &pc.locks : nullptr);
+                                                           weighContacts ? &pc.locks : nullptr, weighContacts ? &pc.pairRows : nullptr);
             if (weighContacts && err >= tolerance)
                 detail::projectChainLengths(pc.x, pc.rest, pc.invMass, 0, pc.nodeCount() - 1, work, 30, tolerance);
             if (!needleHeld(p)) rigidifyNeedle(pc);
@@ -972,6 +988,7 @@ struct Suture::Impl {
             pc.start = pc.x;
             pc.contact.assign(pc.x.size(), 0);
             pc.locks.reset(pc.x.size());
+            pc.pairRows.rows.clear();
             for (int i = 0; i < pc.nodeCount(); ++i)
                 if (!pc.pinned[i]) pc.x[i] += keep * pc.vel[i] + g;
         }
