@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <random>
 
 #include "thread_crossings.h"
@@ -339,6 +340,7 @@ private slots:
     void windsTheLongEndAroundTheJaws();
     void tiesASingleThrow();
     void laysTheStitchUnderTheSurface();
+    void explore();
 };
 
 void TstKnotTying::refusesBadPrograms()
@@ -522,6 +524,30 @@ void TstKnotTying::laysTheStitchUnderTheSurface()
     } catch (const DefinitionError& e) {
         QCOMPARE(QString::fromStdString(e.field()), QStringLiteral("SceneDef.suture.path_mm[1]"));
     }
+}
+
+// Exploration, skipped unless KNOT_TYING_THROWS is set: "wraps:winding,..." (e.g.
+// "2:1,1:-1,1:1" for the surgeon's-then-two-singles square), with KNOT_TYING_SET
+// for the geometry; prints the labels from 200 views and the crossings.
+void TstKnotTying::explore()
+{
+    const char* spec = std::getenv("KNOT_TYING_THROWS");
+    if (!spec) QSKIP("KNOT_TYING_THROWS=\"wraps:winding,...\" ties that program");
+    std::vector<KnotThrowDef> throws;
+    for (const QString& t : QString::fromLatin1(spec).split(u',', Qt::SkipEmptyParts)) {
+        const QStringList ww = t.split(u':');
+        if (ww.size() == 2) throws.push_back({ww[0].toInt(), ww[1].toInt()});
+    }
+    const TieRun r = tie(program(throws));
+    std::mt19937_64 rng(4242);
+    std::normal_distribution<double> g(0.0, 1.0);
+    std::map<std::string, int> labels;
+    for (int v = 0; v < 200; ++v) {
+        const KnotResult k = recogniseKnot(r.thread, Vec3(g(rng), g(rng), g(rng)).normalized());
+        labels[k.label + (k.recognised ? "" : "?") + " " + std::to_string(k.throws)]++;
+    }
+    for (const auto& [l, n] : labels) qInfo("  %s: %d/200", l.c_str(), n);
+    qInfo("  crossings %d, breaks %d, grasps %d, edge error %.1e", r.crossings, r.breaks, r.grasps, r.maxEdgeError);
 }
 
 QTEST_GUILESS_MAIN(TstKnotTying)
