@@ -4,9 +4,10 @@
 // both states, whose separation reverses from one state to the next, and which
 // come closer than kInside diameters in one of them. Contact keeps the edges a
 // diameter apart, so two edges that swing round each other at that distance are
-// not counted; edges that cross each other always are (their separation goes
-// through zero). Between states the thread must move less than a diameter, as it
-// does in a 1 ms step.
+// not counted; edges that cross each other away from their ends are (their
+// separation goes through zero). A crossing at an edge's end node is missed, as is
+// one between states the thread moved a diameter or more apart (a 1 ms step moves
+// it less).
 #include <simcore/math/closest_points.h>
 #include <simcore/math/vec.h>
 
