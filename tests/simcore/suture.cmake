@@ -9,3 +9,4 @@ microsim_add_test(tst_suture_knot_schedule SOURCES tst_suture_knot_schedule.cpp 
 microsim_add_test(tst_chain_projection SOURCES tst_chain_projection.cpp LIBS simcore LABEL simcore)
 target_include_directories(tst_chain_projection PRIVATE ${PROJECT_SOURCE_DIR}/simcore/src)
 microsim_add_test(tst_knot_motion SOURCES tst_knot_motion.cpp LIBS simcore LABEL simcore)
+microsim_add_test(tst_knot_hand_tie SOURCES tst_knot_hand_tie.cpp LIBS simcore LABEL simcore)

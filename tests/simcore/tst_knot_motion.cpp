@@ -35,6 +35,7 @@
 #include <random>
 #include <string>
 
+#include "knot_rig_util.h"
 #include "suture_test_util.h"
 #include "thread_crossings.h"
 
@@ -42,61 +43,23 @@ using namespace simcore;
 
 namespace {
 
-using Knobs = std::map<std::string, double>;
+using test::closuresOfDeterminant;
+using test::Knobs;
+using test::turnAtRate;
 
 // The tuned motion (lengths mm, durations s).
 Knobs knobs(const char* set = nullptr)
 {
-    std::map<std::string, double> p{
+    const Knobs p{
         {"long", 6.0},   {"short", 3.0},  {"lift", 2.5},   {"lean", 0.5},  {"coil_f", 0.3},     {"coil_r", 0.3},
         {"slack", 0.3},  {"pull_h", 0.3}, {"wind", -1},    {"wind2", -1},  {"coil_s", 1.0},     {"move_s", 0.5},
         {"pull_s", 1.0}, {"settle", 1.0}, {"grav", 0},     {"throws", 1},  {"wraps", 1},        {"wraps2", 1},
         {"knot_h", 0.15}, {"hold", 0.2},  {"pre_x", 1.5},  {"pre_z", 1.5}, {"mirror", 0},       {"sink", 0.0},
         {"grav_after", 0}, {"jitter", 0},   {"seed", 1},     {"crossings", 0}};
-    if (set) {
-        std::string s(set);
-        for (std::size_t pos = 0; pos < s.size();) {
-            std::size_t c = s.find(',', pos);
-            if (c == std::string::npos) c = s.size();
-            const std::string item = s.substr(pos, c - pos);
-            const std::size_t eq = item.find('=');
-            if (eq != std::string::npos) p[item.substr(0, eq)] = std::atof(item.substr(eq + 1).c_str());
-            pos = c + 1;
-        }
-    }
-    return p;
-}
-
-// The part of the knot diagnostics that does not depend on where the ends
-// lie: each end continued 50 mm along each of 26 directions.
-int closuresOfDeterminant(const std::vector<Vec3>& core, long long det)
-{
-    std::vector<Vec3> dirs;
-    for (int a = -1; a <= 1; ++a)
-        for (int b = -1; b <= 1; ++b)
-            for (int c = -1; c <= 1; ++c)
-                if (a || b || c) dirs.push_back(Vec3(a, b, c).normalized());
-    int n = 0;
-    for (const Vec3& da : dirs)
-        for (const Vec3& db : dirs) {
-            std::vector<Vec3> c = core;
-            c.insert(c.begin(), core.front() + 50.0 * da);
-            c.push_back(core.back() + 50.0 * db);
-            n += knotDeterminant(c, Vec3(0.31, 0.17, 0.93)) == det;
-        }
-    return n;
+    return test::withKnobs(p, set);
 }
 
 Quat turnFromTo(const Vec3& a, const Vec3& b) { return Quat::FromTwoVectors(a, b); }
-
-Vec3 turnAtRate(const Vec3& a, const Vec3& b, double f)
-{
-    if (a.dot(b) < -0.99) {  // reversed: by way of the vertical
-        const Vec3 mid = (Vec3::UnitZ() - Vec3::UnitZ().dot(a) * a).normalized();
-        return f < 0.5 ? turnAtRate(a, mid, 2 * f) : turnAtRate(mid, b, 2 * f - 1);
-    }
-    return (Quat::Identity().slerp(f, Quat::FromTwoVectors(a, b)) * a).normalized();
-}
 
 struct TieOutcome {
     double maxEdgeError = 0;              // over every step, relative
@@ -112,30 +75,16 @@ TieOutcome tie(Knobs P)
     SutureDef def;
     def.length_mm = 20.0;
     def.sinkSpeed_mm_per_s = P["sink"];
-    const double r = 0.5 * def.diameter_mm;
     const double a = 0.45;
     const Vec3 L(a, 0, 0), S(-a, 0, 0);
     const double my = P["mirror"] > 0 ? -1.0 : 1.0;  // the whole motion mirrored in y
-    // The stitch takes what the long and the short strand leave: a U under the floor.
-    const double depth = 0.5 * (def.length_mm - P["long"] - P["short"] - 2 * a);
-    Suture s(def, Vec3(a + P["long"], 0, r), Vec3(-1, 0, 0), Vec3(0, my, 0));
-    const int first = s.needleEdgeCount(0);
-    const std::vector<Vec3> path{Vec3(a, 0, r), Vec3(a, 0, -depth), Vec3(-a, 0, -depth), Vec3(-a, 0, r), Vec3(-a - 0.1, 0, r)};
-    s.setPositions(0, threadAlongPath(s.positions(0), s.restLengths(0), first, path));
-    const auto& x0 = s.positions(0);
-    std::vector<double> arc{0.0};
-    for (double l : s.restLengths(0)) arc.push_back(arc.back() + l);
-    auto nearest = [&](const Vec3& q) {
-        int b = first;
-        for (int i = first; i < int(x0.size()); ++i)
-            if ((x0[i] - q).norm() < (x0[b] - q).norm()) b = i;
-        return b;
-    };
-    const int iL = nearest(L), iS = nearest(S);
-    for (int i = iL; i <= iS; ++i) s.grasp(0, arc[i], x0[i]);
-    s.addPlane({Vec3(0, 0, 0), Vec3::UnitZ()});
+    test::PinnedStitch st = test::pinnedStitch(def, a, P["long"], P["short"], my);
+    Suture& s = st.suture;
+    const int first = st.first, iL = st.holeLong, iS = st.holeShort;
+    const std::vector<double>& arc = st.arc;
+    const std::vector<Vec3>& x0 = st.laid;
     s.setGravityEnabled(P["grav"] > 0);
-    const int iShort = int(x0.size()) - 1;  // the short end's last node
+    const int iShort = st.end;  // the short end's last node
     if (trace) std::printf("holes %d %d (arc %.2f..%.2f), short grasp %d, nodes %d\n", iL, iS, arc[iL], arc[iS], iShort, int(x0.size()));
 
     const NeedlePose pose0 = s.needlePose(0);

@@ -181,52 +181,52 @@ long long knotDeterminant(const std::vector<Vec3>& thread, const Vec3& viewDirec
     return determinant(cr);
 }
 
-KnotResult recogniseKnot(const std::vector<Vec3>& tIn, const Vec3& viewDirection, const KnotParams& prm)
+namespace {
+
+// The throws' contacts: pairs of segments of strands apart along the thread
+// that come closer than cd, joined into clusters of pairs close in both strands,
+// each cluster with its summed signed crossing (writhe) over |writhe| > 0.5. Arc
+// positions refer to the thread resampled to no finer than a quarter of cd.
+struct Cluster {
+    double writhe = 0, meanI = 0;
+    int count = 0, maxI = -1, minJ = 1 << 30;
+};
+
+// splitBySign: a cluster is cut where the sign of its crossings changes along the
+// first strand, each part keeping |writhe| > 0.5 (smaller runs join the run before).
+std::vector<Cluster> throwClusters(const std::vector<Vec3>& tIn, double cd, const KnotParams& prm, std::vector<double>& arc, bool splitBySign)
 {
-    KnotResult res;
-    res.determinant = knotDeterminant(tIn, viewDirection, &res.crossings);
-    if (res.determinant == 1) return res;
-
-    long long rest = res.determinant;
-    int singles = 0, doubles = 0;
-    while (rest % 3 == 0) rest /= 3, ++singles;
-    while (rest % 5 == 0) rest /= 5, ++doubles;
-    if (rest != 1) {
-        res.recognised = false;
-        return res;
-    }
-
     // Contacts between strands, on the thread resampled to no finer than a
     // quarter of the contact distance (a finely sampled input would only
     // multiply the contact pairs).
     std::vector<Vec3> t{tIn.front()};
     for (std::size_t i = 1; i + 1 < tIn.size(); ++i)
-        if ((tIn[i] - t.back()).norm() >= 0.25 * prm.contactDistance_mm) t.push_back(tIn[i]);
+        if ((tIn[i] - t.back()).norm() >= 0.25 * cd) t.push_back(tIn[i]);
     t.push_back(tIn.back());
     const int m = int(t.size()) - 1;
-    std::vector<double> arc(t.size(), 0.0);
+    arc.assign(t.size(), 0.0);
     double maxEdge = 0;
     for (int i = 0; i < m; ++i) {
         arc[i + 1] = arc[i] + (t[i + 1] - t[i]).norm();
         maxEdge = std::max(maxEdge, arc[i + 1] - arc[i]);
     }
     detail::SpatialHash hash;
-    hash.reset(maxEdge + prm.contactDistance_mm, 2 * std::size_t(m));
+    hash.reset(maxEdge + cd, 2 * std::size_t(m));
     for (int i = 0; i < m; ++i) {
         const Vec3 c = 0.5 * (t[i] + t[i + 1]);
         hash.insert(i, c, c);
     }
     std::vector<Pair> pairs;
-    const Vec3 ext = Vec3::Constant(maxEdge + prm.contactDistance_mm);
+    const Vec3 ext = Vec3::Constant(maxEdge + cd);
     for (int i = 0; i < m; ++i) {
         const Vec3 c = 0.5 * (t[i] + t[i + 1]);
         hash.query(c - ext, c + ext, [&](std::int32_t j) {
             if (j <= i || arc[j] - arc[i + 1] < prm.minArcSeparation_mm) return;
-            const Vec3 lo = t[i].cwiseMin(t[i + 1]) - Vec3::Constant(prm.contactDistance_mm);
-            const Vec3 hi = t[i].cwiseMax(t[i + 1]) + Vec3::Constant(prm.contactDistance_mm);
+            const Vec3 lo = t[i].cwiseMin(t[i + 1]) - Vec3::Constant(cd);
+            const Vec3 hi = t[i].cwiseMax(t[i + 1]) + Vec3::Constant(cd);
             const Vec3 qlo = t[j].cwiseMin(t[j + 1]), qhi = t[j].cwiseMax(t[j + 1]);
             if ((qlo.array() > hi.array()).any() || (qhi.array() < lo.array()).any()) return;
-            if (closestSegmentSegment(t[i], t[i + 1], t[j], t[j + 1]).distance < prm.contactDistance_mm) pairs.push_back({i, j});
+            if (closestSegmentSegment(t[i], t[i + 1], t[j], t[j + 1]).distance < cd) pairs.push_back({i, j});
         });
     }
     std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
@@ -242,19 +242,42 @@ KnotResult recogniseKnot(const std::vector<Vec3>& tIn, const Vec3& viewDirection
     for (std::size_t a = 0; a < pairs.size(); ++a)
         for (std::size_t b = a + 1; b < pairs.size() && pairs[b].i - pairs[a].i <= prm.clusterGap; ++b)
             if (std::abs(pairs[b].j - pairs[a].j) <= prm.clusterGap) parent[find(int(a))] = find(int(b));
-    struct Cluster {
-        double writhe = 0, meanI = 0;
-        int count = 0, maxI = -1, minJ = 1 << 30;
-    };
-    std::vector<Cluster> clusters(pairs.size());
-    for (std::size_t a = 0; a < pairs.size(); ++a) {
-        auto& c = clusters[find(int(a))];
-        const auto& p = pairs[a];
-        c.writhe += pairCrossing(t[p.i], t[p.i + 1], t[p.j], t[p.j + 1]);
+    auto add = [&](Cluster& c, const Pair& p, double w) {
+        c.writhe += w;
         c.meanI += p.i;
         ++c.count;
         c.maxI = std::max(c.maxI, p.i);
         c.minJ = std::min(c.minJ, p.j);
+    };
+    std::vector<Cluster> clusters;
+    if (!splitBySign) {
+        clusters.resize(pairs.size());
+        for (std::size_t a = 0; a < pairs.size(); ++a)
+            add(clusters[find(int(a))], pairs[a], pairCrossing(t[pairs[a].i], t[pairs[a].i + 1], t[pairs[a].j], t[pairs[a].j + 1]));
+    } else {
+        // Pairs are in order of i, so each cluster's pairs are met along the first strand.
+        std::vector<std::vector<std::size_t>> members(pairs.size());
+        for (std::size_t a = 0; a < pairs.size(); ++a) members[find(int(a))].push_back(a);
+        for (const auto& mem : members) {
+            std::vector<Cluster> runs;
+            for (std::size_t a : mem) {
+                const Pair& p = pairs[a];
+                const double w = pairCrossing(t[p.i], t[p.i + 1], t[p.j], t[p.j + 1]);
+                if (runs.empty() || (w > 0) != (runs.back().writhe > 0)) {
+                    if (!runs.empty() && std::abs(runs.back().writhe) <= 0.5 && runs.size() > 1) {
+                        // Too small to be a throw: back into the run before it.
+                        Cluster small = runs.back();
+                        runs.pop_back();
+                        Cluster& prev = runs.back();
+                        prev.writhe += small.writhe, prev.meanI += small.meanI, prev.count += small.count;
+                        prev.maxI = std::max(prev.maxI, small.maxI), prev.minJ = std::min(prev.minJ, small.minJ);
+                    }
+                    if (runs.empty() || (w > 0) != (runs.back().writhe > 0)) runs.emplace_back();
+                }
+                add(runs.back(), p, w);
+            }
+            clusters.insert(clusters.end(), runs.begin(), runs.end());
+        }
     }
     std::vector<Cluster> found;
     for (auto& c : clusters)
@@ -262,7 +285,42 @@ KnotResult recogniseKnot(const std::vector<Vec3>& tIn, const Vec3& viewDirection
             c.meanI /= c.count;
             found.push_back(c);
         }
+    return found;
+}
+
+}  // namespace
+
+KnotResult recogniseKnot(const std::vector<Vec3>& tIn, const Vec3& viewDirection, const KnotParams& prm)
+{
+    KnotResult res;
+    res.determinant = knotDeterminant(tIn, viewDirection, &res.crossings);
+    if (res.determinant == 1) return res;
+
+    long long rest = res.determinant;
+    int singles = 0, doubles = 0;
+    while (rest % 3 == 0) rest /= 3, ++singles;
+    while (rest % 5 == 0) rest /= 5, ++doubles;
+    if (rest != 1) {
+        res.recognised = false;
+        return res;
+    }
+
+    std::vector<double> arc;
+    std::vector<Cluster> found = throwClusters(tIn, prm.contactDistance_mm, prm, arc, false);
     const int throws = singles + doubles;
+    // Throws pulled tight onto each other touch all along: their contacts join into
+    // fewer clusters than the determinant counts throws. At half (then a quarter of)
+    // the contact distance only the strands that wind round each other still touch,
+    // and the throws come apart; where they still do not, a throw of the other hand
+    // is where the crossings change sign along the strand (tight 10-0 knots on
+    // 0.1 mm edges, tst_knot_hand_tie).
+    for (bool split : {false, true})
+        for (double cd = prm.contactDistance_mm; int(found.size()) < throws && cd > 0.2 * prm.contactDistance_mm; cd *= 0.5) {
+            if (!split && cd == prm.contactDistance_mm) continue;
+            std::vector<double> closerArc;
+            std::vector<Cluster> closer = throwClusters(tIn, cd, prm, closerArc, split);
+            if (closer.size() > found.size()) found = std::move(closer), arc = std::move(closerArc);
+        }
     res.throws = throws;
     // The determinant counts the throws; a contact cluster beyond that count is strands
     // that only lie on each other (a tail settled across the loop, half wound round a

@@ -26,7 +26,7 @@
 namespace simcore {
 
 struct KnotParams {
-    double contactDistance_mm = 0.1;   // strands closer than this touch (5 diameters of 10-0)
+    double contactDistance_mm = 0.1;   // strands closer than this touch (5 diameters of 10-0); halved, twice at most, where tight throws touch all along
     double minArcSeparation_mm = 0.4;  // closer than this along the thread is the same strand
     int clusterGap = 4;                // segments: contact pairs this close in both strands form one throw
 };
