@@ -236,10 +236,11 @@ Outcome tie(Knobs P, const std::vector<HandThrow>& program)
         const int n = int(std::lround(P["pass_s"] * wraps / 1e-3));
         for (int k = 1; k <= n; ++k) {
             const double phi = sense * 2.0 * M_PI * wraps * k / n;
-            // A double's turns `pass_pitch` apart down the strand, toward the base,
-            // so that the short end meets the long strand in the order of a twist (turned
-            // in one place, the second turn may lie above the first, and the two strands
-            // then twist the loop instead: the 5_2 knot, determinant 7, not a double throw).
+            // A double's turns `pass_pitch` apart down the strand, toward the base, so
+            // that the short end meets the long strand in a twist's order. Turned up the
+            // strand the double ties nothing; with the circle farther up (the motion's
+            // first version) turns in one place tied the 5_2 knot (determinant 7): the
+            // second turn above the first twisted the loop instead (docs/suture.md).
             const double down = wraps > 1 ? P["pass_pitch"] * wraps * double(k) / n : 0.0;
             shortHand = c + R * (std::cos(phi) * e1 + std::sin(phi) * e2) - down * axis;
             stepTo();
