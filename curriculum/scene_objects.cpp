@@ -89,6 +89,8 @@ simcore::SutureObjectDef readSuture(const JsonReader& o, const std::string& name
     s.breakingTension_uN = 1e6 * o.number(QStringLiteral("breaking_tension_n"), s.breakingTension_uN * 1e-6, 1e-3, 100.0);
     s.needleChord_mm = o.number(QStringLiteral("needle_chord_mm"), s.needleChord_mm, 0.5, 30.0);
     s.needleArcFraction = o.number(QStringLiteral("needle_arc_fraction"), s.needleArcFraction, 0.05, 0.75);
+    // The medium: 0 in air; an irrigated field is saline, where the thread sinks at its drag-limited speed.
+    s.sinkSpeed_mm_per_s = o.number(QStringLiteral("sink_speed_mm_per_s"), s.sinkSpeed_mm_per_s, 0.0, 100.0);
     d.swage_mm = readVec3(o, QStringLiteral("swage_mm"), d.swage_mm);
     d.direction = readDirection(o, QStringLiteral("direction"), d.direction);
     d.needleSide = readDirection(o, QStringLiteral("needle_side"), d.needleSide);

@@ -9,6 +9,7 @@ class TstSceneLoader : public QObject {
 private slots:
     void everyBuiltInSceneBuilds();
     void vesselHandlingMatchesItsFile();
+    void sutureMediumIsRead();
     void badInputNamesFieldAndReason_data();
     void badInputNamesFieldAndReason();
     void missingFileIsReported();
@@ -40,6 +41,22 @@ void TstSceneLoader::vesselHandlingMatchesItsFile()
     QVERIFY(v.vessel.clampStart && !v.vessel.clampEnd);
 }
 
+// In air unless the scene says the field is irrigated: saline sinks 10-0 nylon at
+// 0.24 mm/s (SutureDef::sinkSpeed_mm_per_s), and a knot let go there holds.
+void TstSceneLoader::sutureMediumIsRead()
+{
+    const QByteArray head = R"({"format_version": 1, "name": "s", "objects": [{"name": "t", "type": "suture")";
+    const auto air = curriculum::parseScene(QStringLiteral("air.json"), head + "}]}");
+    QVERIFY(air.def.suture);
+    QCOMPARE(air.def.suture->suture.sinkSpeed_mm_per_s, 0.0);
+    const auto saline = curriculum::parseScene(QStringLiteral("saline.json"), head + R"(, "sink_speed_mm_per_s": 0.24}]})");
+    QCOMPARE(saline.def.suture->suture.sinkSpeed_mm_per_s, 0.24);
+    for (const auto& n : curriculum::builtInSceneNames()) {
+        const auto s = curriculum::loadScene(n);
+        if (s.def.suture) QCOMPARE(s.def.suture->suture.sinkSpeed_mm_per_s, 0.0);  // the shipped scenes are in air
+    }
+}
+
 void TstSceneLoader::badInputNamesFieldAndReason_data()
 {
     QTest::addColumn<QByteArray>("json");
@@ -62,6 +79,8 @@ void TstSceneLoader::badInputNamesFieldAndReason_data()
     QTest::newRow("thread path repeats a point")
         << head + R"({"name": "t", "type": "suture", "swage_mm": {"x": 1, "y": 0, "z": 0}, "path_mm": [{"x": 0, "y": 0, "z": 0}, {"x": 0, "y": 0, "z": 0}]}]})"
         << "objects[0].path_mm" << "point 1 repeats";
+    QTest::newRow("sink speed negative") << head + R"({"name": "t", "type": "suture", "sink_speed_mm_per_s": -0.1}]})"
+                                         << "objects[0].sink_speed_mm_per_s" << "at least 0";
     QTest::newRow("origin not object") << head + R"({"name": "v", "type": "vessel", "origin_mm": [0, 0, 0]}]})"
                                        << "objects[0].origin_mm" << "object";
 }
