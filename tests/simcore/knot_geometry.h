@@ -32,9 +32,11 @@ struct Throw {
 };
 
 // The thread from the left tail end to the right tail end.
-inline std::vector<Vec3> tieThrows(const std::vector<Throw>& throws, double loopDepth = 1.5, double rho = 0.012)
+// gapZ: mm from each throw's axis to the next one's (0.16: throws clear of each
+// other; a few diameters: pulled tight onto each other).
+inline std::vector<Vec3> tieThrows(const std::vector<Throw>& throws, double loopDepth = 1.5, double rho = 0.012, double gapZ = 0.16)
 {
-    const double pitch = 0.1, gapZ = 0.16, fine = 0.004, coarse = 0.05;
+    const double pitch = 0.1, fine = 0.004, coarse = 0.05;
     const int n = int(throws.size());
     std::vector<double> w(n), z(n);
     for (int k = 0; k < n; ++k) {

@@ -14,6 +14,8 @@ class TstKnot : public QObject {
 private slots:
     void knotTypesFromAnyView_data();
     void knotTypesFromAnyView();
+    void tightThrowsFromAnyView_data() { knotTypesFromAnyView_data(); }
+    void tightThrowsFromAnyView();
     void unknottedTanglesAreNone();
     void twistedButUntiedStrandsAreNone();
     void tightnessAndSlip();
@@ -37,15 +39,15 @@ void TstKnot::knotTypesFromAnyView_data()
     QTest::newRow("granny late") << QList<int>{3, -3, -3} << "granny" << 3 << 27;
 }
 
-void TstKnot::knotTypesFromAnyView()
+namespace {
+
+// The constructed knot from 200 random poses and views, each recognised with its label,
+// throws, determinant, doubles and hands.
+void checkFromAnyView(const QList<int>& halfTurns, const QString& label, int throws, int determinant, double gapZ)
 {
-    QFETCH(QList<int>, halfTurns);
-    QFETCH(QString, label);
-    QFETCH(int, throws);
-    QFETCH(int, determinant);
     std::vector<Throw> spec;
     for (int m : halfTurns) spec.push_back({m});
-    const auto base = knotgeo::tieThrows(spec);
+    const auto base = knotgeo::tieThrows(spec, 1.5, 0.012, gapZ);
     std::mt19937_64 rng(1000 + halfTurns.size() * 7 + halfTurns.front());
     int correct = 0;
     for (int v = 0; v < 200; ++v) {
@@ -63,6 +65,33 @@ void TstKnot::knotTypesFromAnyView()
             }
     }
     QCOMPARE(correct, 200);
+}
+
+}  // namespace
+
+void TstKnot::knotTypesFromAnyView()
+{
+    QFETCH(QList<int>, halfTurns);
+    QFETCH(QString, label);
+    QFETCH(int, throws);
+    QFETCH(int, determinant);
+    checkFromAnyView(halfTurns, label, throws, determinant, 0.16);
+}
+
+// The same knots with their throws pulled onto each other, 0.04 mm (two diameters)
+// axis to axis: every throw's contacts join at the 0.1 mm contact distance, and the
+// recogniser has to look closer, and cut them by sign (since session 14, for tight
+// 10-0 knots on the thread's 0.1 mm edges, tst_knot_hand_tie). The recogniser before
+// it read every knot of two or more throws here from 0 of 200 views. At 0.03 mm the
+// construction itself passes strands of four stacked throws through each other
+// (its determinant then differs between views).
+void TstKnot::tightThrowsFromAnyView()
+{
+    QFETCH(QList<int>, halfTurns);
+    QFETCH(QString, label);
+    QFETCH(int, throws);
+    QFETCH(int, determinant);
+    checkFromAnyView(halfTurns, label, throws, determinant, 0.04);
 }
 
 void TstKnot::unknottedTanglesAreNone()
