@@ -42,7 +42,7 @@ Knobs knobs(const char* set = nullptr)
 {
     const Knobs p{{"long", 5.0},  {"short", 6.0},  {"lift_slack", 0.4}, {"spread", 40}, {"pass_f", 0.5}, {"pass_pitch", 0.35}, {"cross_y", 0.6}, 
             {"pass_r", 0.35}, {"pass_s", 1.0}, {"move_s", 0.5}, {"pull_s", 1.0}, {"pull_h", 0.2}, {"slack", 0.6},
-            {"finger_d", 0.5},  {"hold", 0.2},   {"settle", 1.0}, {"crossings", 1}, {"grav", 0}, {"grav_after", 1}, {"sink", 0}, {"jitter", 0}, {"seed", 1}};
+            {"finger_d", 0.5}, {"fingers", 1},  {"hold", 0.2},   {"settle", 1.0}, {"crossings", 1}, {"grav", 0}, {"grav_after", 1}, {"sink", 0}, {"jitter", 0}, {"seed", 1}};
     return test::withKnobs(p, set);
 }
 
@@ -161,7 +161,9 @@ Outcome tie(Knobs P, const std::vector<HandThrow>& program)
         const int wraps = program[th].wraps;
         // The loop's base: the holes for the first throw; for a later one two fingers
         // take the strands `finger_d` beyond the throw below, where the pull laid them
-        // to each side of it, and hold them there as the holes hold the first.
+        // to each side of it, and hold them there as the holes hold the first
+        // (`fingers=0`: not held; the later throws tie too, but the surgeon's square
+        // is then misread in 2 of 5 starts, docs/suture.md).
         Vec3 baseLong = L, baseShort = S;
         int fingerLong = -1, fingerShort = -1, baseLongNode = iL, baseShortNode = iS;
         if (th > 0) {
@@ -169,8 +171,10 @@ Outcome tie(Knobs P, const std::vector<HandThrow>& program)
             baseLongNode = std::max(first + 1, knotLong - int(std::lround(P["finger_d"] / seg)));
             baseShortNode = std::min(iEnd - 1, knotShort + int(std::lround(P["finger_d"] / seg)));
             const auto& xc = s.positions(0);
-            fingerLong = s.grasp(0, arc[baseLongNode], xc[baseLongNode]);
-            fingerShort = s.grasp(0, arc[baseShortNode], xc[baseShortNode]);
+            if (P["fingers"] > 0) {
+                fingerLong = s.grasp(0, arc[baseLongNode], xc[baseLongNode]);
+                fingerShort = s.grasp(0, arc[baseShortNode], xc[baseShortNode]);
+            }
             // Where they are: moving a finger along a taut span would stretch it.
             baseLong = xc[baseLongNode];
             baseShort = xc[baseShortNode];
@@ -246,7 +250,7 @@ Outcome tie(Knobs P, const std::vector<HandThrow>& program)
             stepTo();
         }
         report("passed");
-        if (th > 0) {
+        if (fingerLong >= 0) {
             s.release(fingerLong);
             s.release(fingerShort);
         }
