@@ -42,7 +42,7 @@ Knobs knobs(const char* set = nullptr)
 {
     const Knobs p{{"long", 5.0},  {"short", 6.0},  {"lift_slack", 0.4}, {"spread", 40}, {"pass_f", 0.5}, {"pass_pitch", 0.35}, {"cross_y", 0.6}, 
             {"pass_r", 0.35}, {"pass_s", 1.0}, {"move_s", 0.5}, {"pull_s", 1.0}, {"pull_h", 0.2}, {"slack", 0.6},
-            {"finger_d", 0.5}, {"fingers", 1},  {"hold", 0.2},   {"settle", 1.0}, {"crossings", 1}, {"grav", 0}, {"grav_after", 1}, {"sink", 0}, {"jitter", 0}, {"seed", 1}};
+            {"finger_d", 0.5}, {"fingers", 1}, {"jaw_r", 0}, {"jaw_len", 3.0},  {"hold", 0.2},   {"settle", 1.0}, {"crossings", 1}, {"grav", 0}, {"grav_after", 1}, {"sink", 0}, {"jitter", 0}, {"seed", 1}};
     return test::withKnobs(p, set);
 }
 
@@ -108,6 +108,17 @@ Outcome tie(Knobs P, const std::vector<HandThrow>& program)
         p.position = longHand - p.orientation * swageOff;
         s.moveNeedle(hn, p);
         s.moveHard(hs, shortHand);
+        if (P["jaw_r"] > 0) {
+            // Exploration: the short end's hand given a body, a forceps' closed jaws
+            // (a capsule of radius jaw_r, jaw_len long) leaning up and away from the
+            // stitch from just beyond the end it holds. Nothing ties then: a body that
+            // circles a strand held at both ends drags it round (docs/suture.md).
+            s.clearObstacles();
+            s.addPlane({Vec3(0, 0, 0), Vec3::UnitZ()});
+            Vec3 away(shortHand.x(), shortHand.y(), 0.0);
+            const Vec3 dir = (Vec3::UnitZ() + 0.5 * (away.norm() > 1e-9 ? Vec3(away.normalized()) : Vec3::Zero())).normalized();
+            s.addCapsule({shortHand + (P["jaw_r"] + def.diameter_mm) * dir, shortHand + P["jaw_len"] * dir, P["jaw_r"]});
+        }
         s.step(1e-3);
         t += 1e-3;
         if (count) crossed += crossings.update(s.positions(0), t, trace);
