@@ -65,6 +65,15 @@ inline int closuresOfDeterminant(const std::vector<Vec3>& core, long long det)
     return n;
 }
 
+// The throws of a recognition as the tests print and compare them: " +1 -2" is a
+// right-handed single then a left-handed double, from the stitch up.
+inline std::string throwHands(const KnotResult& k)
+{
+    std::string hands;
+    for (const auto& th : k.throwList) hands += std::string(th.handedness > 0 ? " +" : " -") + (th.isDouble ? "2" : "1");
+    return hands;
+}
+
 // A thread through two holes 2a apart at (+-a, 0, 0) in a floor (z = 0): the long
 // strand (the needle's end) lies along +x from the hole at +a, the stitch takes what
 // the two strands leave as a U under the floor, pinned node by node as tissue holds

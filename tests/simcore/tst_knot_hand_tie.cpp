@@ -124,14 +124,7 @@ Outcome tie(Knobs P, const std::vector<HandThrow>& program)
         if (count) crossed += crossings.update(s.positions(0), t, trace);
         const double before = maxEdge;
         maxEdge = std::max(maxEdge, test::maxRelativeEdgeError(s));
-        if (trace && maxEdge > 1e-6 && before <= 1e-6) {
-            const auto& xx = s.positions(0);
-            int wi = 0;
-            double we = 0;
-            for (std::size_t i = 0; i + 1 < xx.size(); ++i)
-                if (std::abs((xx[i + 1] - xx[i]).norm() / s.restLengths(0)[i] - 1) > we) we = std::abs((xx[i + 1] - xx[i]).norm() / s.restLengths(0)[i] - 1), wi = int(i);
-            std::printf("  edge error %.1e first at t=%.3f, edge %d of %d (stitch %d..%d)\n", maxEdge, t, wi, int(xx.size()) - 1, iL, iS);
-        }
+        if (trace && maxEdge > 1e-6 && before <= 1e-6) std::printf("  edge error %.1e first at t=%.3f\n", maxEdge, t);
         if (dump && ++stepNo % 20 == 0) {
             std::fprintf(dump, "F t%.3f\n", t);
             for (const Vec3& q : s.positions(0)) std::fprintf(dump, "P %.5f %.5f %.5f\n", q.x(), q.y(), q.z());
@@ -152,8 +145,7 @@ Outcome tie(Knobs P, const std::vector<HandThrow>& program)
     auto report = [&](const char* what) {
         if (!trace) return;
         const KnotResult k = recogniseKnot(s.positions(0), Vec3(0.3, 0.2, 1.0));
-        std::string hands;
-        for (const auto& th : k.throwList) hands += std::string(th.handedness > 0 ? " +" : " -") + (th.isDouble ? "2" : "1");
+        const std::string hands = test::throwHands(k);
         std::printf("[%s] t=%.2f det %lld %s%s throws %d%s loop %.2f edge %.1e crossings %d\n", what, t, k.determinant, k.label.c_str(),
                     k.recognised ? "" : "?", k.throws, hands.c_str(), k.loopLength_mm, maxEdge, crossed);
     };
@@ -212,9 +204,6 @@ Outcome tie(Knobs P, const std::vector<HandThrow>& program)
         move(P["move_s"], Vec3(mid + Vec3(0, 0, rl * std::cos(th0))), Vec3(mid + Vec3(0, fy * P["cross_y"], rs * std::cos(th0))), Vec3(0, 0, 1));
         move(P["move_s"], at(rl, side), at(rs, -side), Vec3(side, 0, 0));
         report("crossed");
-        if (trace)
-            std::printf("  spans: long %.3f of %.3f, short %.3f of %.3f\n", (longHand - baseLong).norm(), arc[baseLongNode] - arc[first],
-                        (shortHand - baseShort).norm(), arc[iEnd] - arc[baseShortNode]);
         // Pass: the short end's hand circles the long strand below the crossing (where
         // the short strand crosses it, seen from the front), `pass_f` of the way from
         // the base to it, about the strand's tangent there.
@@ -327,8 +316,7 @@ Outcome tie(Knobs P, const std::vector<HandThrow>& program)
     std::normal_distribution<double> g(0.0, 1.0);
     for (int k = 0; k < 200; ++k) {
         const KnotResult kr = recogniseKnot(out.thread, Vec3(g(rng), g(rng), g(rng)).normalized());
-        std::string hands;
-        for (const auto& th : kr.throwList) hands += std::string(th.handedness > 0 ? " +" : " -") + (th.isDouble ? "2" : "1");
+        const std::string hands = test::throwHands(kr);
         out.views[kr.label + (kr.recognised ? "" : "?") + " " + std::to_string(kr.throws) + hands]++;
         out.loop_mm = kr.loopLength_mm;
         out.determinant = kr.determinant;

@@ -263,8 +263,7 @@ TieOutcome tie(Knobs P)
     for (int k = 0; k < 200; ++k) {
         const Vec3 dir = Vec3(g(rng), g(rng), g(rng)).normalized();
         const KnotResult kr = recogniseKnot(x, dir);
-        std::string hands;
-        for (const auto& th : kr.throwList) hands += std::string(th.handedness > 0 ? " +" : " -") + (th.isDouble ? "2" : "1");
+        const std::string hands = test::throwHands(kr);
         out.views[kr.label + (kr.recognised ? "" : "?") + " " + std::to_string(kr.throws) + hands]++;
         out.loop_mm = kr.loopLength_mm;
     }

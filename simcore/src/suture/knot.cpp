@@ -242,13 +242,14 @@ std::vector<Cluster> throwClusters(const std::vector<Vec3>& tIn, double cd, cons
     for (std::size_t a = 0; a < pairs.size(); ++a)
         for (std::size_t b = a + 1; b < pairs.size() && pairs[b].i - pairs[a].i <= prm.clusterGap; ++b)
             if (std::abs(pairs[b].j - pairs[a].j) <= prm.clusterGap) parent[find(int(a))] = find(int(b));
-    auto add = [&](Cluster& c, const Pair& p, double w) {
-        c.writhe += w;
-        c.meanI += p.i;
-        ++c.count;
-        c.maxI = std::max(c.maxI, p.i);
-        c.minJ = std::min(c.minJ, p.j);
+    auto merge = [](Cluster& c, const Cluster& o) {
+        c.writhe += o.writhe;
+        c.meanI += o.meanI;
+        c.count += o.count;
+        c.maxI = std::max(c.maxI, o.maxI);
+        c.minJ = std::min(c.minJ, o.minJ);
     };
+    auto add = [&](Cluster& c, const Pair& p, double w) { merge(c, Cluster{w, double(p.i), 1, p.i, p.j}); };
     std::vector<Cluster> clusters;
     if (!splitBySign) {
         clusters.resize(pairs.size());
@@ -266,11 +267,9 @@ std::vector<Cluster> throwClusters(const std::vector<Vec3>& tIn, double cd, cons
                 if (runs.empty() || (w > 0) != (runs.back().writhe > 0)) {
                     if (!runs.empty() && std::abs(runs.back().writhe) <= 0.5 && runs.size() > 1) {
                         // Too small to be a throw: back into the run before it.
-                        Cluster small = runs.back();
+                        const Cluster small = runs.back();
                         runs.pop_back();
-                        Cluster& prev = runs.back();
-                        prev.writhe += small.writhe, prev.meanI += small.meanI, prev.count += small.count;
-                        prev.maxI = std::max(prev.maxI, small.maxI), prev.minJ = std::min(prev.minJ, small.minJ);
+                        merge(runs.back(), small);
                     }
                     if (runs.empty() || (w > 0) != (runs.back().writhe > 0)) runs.emplace_back();
                 }
